@@ -1,0 +1,78 @@
+# gelmech: header-only contact mechanics and micromechanics of strongly attractive colloidal gels.
+cmake_minimum_required(VERSION 3.16)
+project(gelmech VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Contact mechanics and micromechanics of strongly attractive colloidal gels")
+
+if(NOT DEFINED PROJECT_IS_TOP_LEVEL)  # CMake < 3.21
+  if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+    set(PROJECT_IS_TOP_LEVEL ON)
+  else()
+    set(PROJECT_IS_TOP_LEVEL OFF)
+  endif()
+endif()
+
+option(GELMECH_BUILD_TESTS "Build the gelmech tests" ${PROJECT_IS_TOP_LEVEL})
+option(GELMECH_BUILD_BENCH "Build the gelmech benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(GELMECH_BUILD_EXAMPLES "Build the gelmech examples" ${PROJECT_IS_TOP_LEVEL})
+option(GELMECH_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+
+# ---- dependencies: each part links only what it needs ------------------------------------------
+#   gelmech::gelmech  headers + Eigen + Boost.Math (contact laws, theory, Boost.Math quadrature)
+#   gelmech::gsl      + GSL, for the GSL quadrature backend of the theory module
+#   gelmech::dem      + OpenMP (if found) and Random123, for the DEM kernel
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.71 REQUIRED)          # Boost.Math and Boost.Multiprecision are header-only
+find_package(GSL)
+find_package(OpenMP COMPONENTS CXX)
+find_path(GELMECH_RANDOM123_INCLUDE_DIR Random123/philox.h)
+
+add_library(gelmech INTERFACE)
+add_library(gelmech::gelmech ALIAS gelmech)
+target_include_directories(gelmech INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(gelmech INTERFACE cxx_std_17)
+target_link_libraries(gelmech INTERFACE Eigen3::Eigen Boost::headers)
+set(GELMECH_EXPORTED_TARGETS gelmech)
+
+if(GSL_FOUND)
+  add_library(gelmech_gsl INTERFACE)
+  add_library(gelmech::gsl ALIAS gelmech_gsl)
+  target_link_libraries(gelmech_gsl INTERFACE gelmech GSL::gsl)
+  target_compile_definitions(gelmech_gsl INTERFACE GELMECH_HAVE_GSL=1)
+  set_target_properties(gelmech_gsl PROPERTIES EXPORT_NAME gsl)
+  list(APPEND GELMECH_EXPORTED_TARGETS gelmech_gsl)
+endif()
+
+add_library(gelmech_dem INTERFACE)
+add_library(gelmech::dem ALIAS gelmech_dem)
+target_link_libraries(gelmech_dem INTERFACE gelmech)
+if(NOT GELMECH_RANDOM123_INCLUDE_DIR)
+  message(FATAL_ERROR "gelmech: Random123 not found (Debian: apt-get install librandom123-dev)")
+endif()
+target_include_directories(gelmech_dem SYSTEM INTERFACE $<BUILD_INTERFACE:${GELMECH_RANDOM123_INCLUDE_DIR}>)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(gelmech_dem INTERFACE OpenMP::OpenMP_CXX)
+endif()
+set_target_properties(gelmech_dem PROPERTIES EXPORT_NAME dem)
+list(APPEND GELMECH_EXPORTED_TARGETS gelmech_dem)
+
+if(GELMECH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GELMECH_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(GELMECH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(GELMECH_INSTALL)
+  include(cmake/gelmechInstall.cmake)
+endif()

@@ -1,0 +1,4 @@
+// gelmech umbrella header: includes every module header.
+#pragma once
+
+#include "gelmech/core.hpp"

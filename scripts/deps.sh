@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs gelmech's Debian 12 build and test dependencies that are missing (sourced by run.sh and test.sh).
+# GELMECH_EXTRA_PACKAGES adds more (CI uses it for the reference engines liggghts and lammps).
+gelmech_packages="g++ cmake make pkg-config libeigen3-dev libgsl-dev libboost-dev libboost-math-dev doctest-dev
+  libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev ${GELMECH_EXTRA_PACKAGES:-}"
+
+gelmech_install_deps() {
+  local missing=()
+  for p in $gelmech_packages; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "gelmech: installing Debian packages: ${missing[*]}" >&2
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "gelmech: need root or sudo to install ${missing[*]}" >&2; return 1; }
+    sudo="sudo"
+  fi
+  $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+gelmech_configure() {  # gelmech_configure <build dir> [cmake args...]
+  local dir=$1; shift
+  cmake -S "$(dirname "${BASH_SOURCE[0]}")/.." -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+}
