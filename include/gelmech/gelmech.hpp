@@ -1,4 +1,5 @@
 // gelmech umbrella header: includes every module header.
 #pragma once
 
+#include "gelmech/contact.hpp"
 #include "gelmech/core.hpp"

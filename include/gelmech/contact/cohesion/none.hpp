@@ -1,0 +1,20 @@
+// Cohesion piece "none": no attraction. An empty type: no storage, no instructions.
+#pragma once
+
+#include <cstddef>
+
+#include "gelmech/contact/types.hpp"
+
+namespace gelmech::contact::cohesion {
+
+template <class Real>
+struct none {
+  static constexpr std::size_t history_size = 0;
+  static constexpr bool present = false;
+  struct params {};
+  struct coeffs {};
+  static coeffs mix(const params&) { return {}; }
+  static void apply(const coeffs&, const pair_state<Real>&, force_torque<Real>&) noexcept {}
+};
+
+}  // namespace gelmech::contact::cohesion

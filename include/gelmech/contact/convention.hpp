@@ -1,0 +1,56 @@
+// Compatibility conventions: the seed paper's model, LIGGGHTS 3.8.0 and LAMMPS 29Sep2021 `pair granular`.
+// A convention is a type holding the choices in which the three differ; every contact-law piece takes one as a
+// template parameter. The differences are documented in docs/contact.md and tested against each engine.
+#pragma once
+
+namespace gelmech::contact {
+
+/// Which normal force bounds the Coulomb (and rolling) cap.
+enum class cap_normal_force {
+  elastic,                ///< k_n delta: the repulsive elastic part only (the seed, "Coulomb on F_N^e")
+  elastic_damping_abs,    ///< |k_n delta - gamma_n m_eff v_n|: the engines (cohesion F0 not included)
+};
+
+/// How the tangential (and rolling) history is carried from one step to the next.
+enum class history_update {
+  rotate_then_increment,   ///< rotate the stored vector into the new tangent plane keeping its length, then add
+                           ///< v_t dt (LAMMPS; the seed)
+  increment_then_project,  ///< add v_t dt, then project onto the new tangent plane, no rescale (LIGGGHTS)
+};
+
+/// The seed paper's model (the default): caps on the elastic normal force k_n delta; objective history
+/// (rotated with the contact); rolling spring k_r = k_t D^2/4, cap mu_r (D/2) k_n delta (Eq. 2-4) with
+/// D -> 4 R_eff, i.e. D for equal spheres; tangential velocity and torque lever at the contact point R - delta/2.
+struct seed_convention {
+  static constexpr cap_normal_force cap = cap_normal_force::elastic;
+  static constexpr history_update tangential_update = history_update::rotate_then_increment;
+  static constexpr history_update rolling_update = history_update::rotate_then_increment;
+  static constexpr bool damping_in_trial_force = true;   ///< tangential damping enters the capped force
+  static constexpr bool contact_radius_velocity = true;  ///< v_t uses R - delta/2 (else full radius R)
+  static constexpr int rolling_lever_per_reff = 2;       ///< epsd2 lever = 2 R_eff (= D/2 for equal spheres)
+  static constexpr const char* name = "seed";
+};
+
+/// LIGGGHTS 3.8.0 `gran model hooke/stiffness tangential history rolling_friction epsd2`.
+struct liggghts_convention {
+  static constexpr cap_normal_force cap = cap_normal_force::elastic_damping_abs;
+  static constexpr history_update tangential_update = history_update::increment_then_project;
+  static constexpr history_update rolling_update = history_update::increment_then_project;
+  static constexpr bool damping_in_trial_force = false;  ///< spring-only Coulomb test, no damping while sliding
+  static constexpr bool contact_radius_velocity = true;
+  static constexpr int rolling_lever_per_reff = 1;       ///< k_r = k_t R_eff^2, cap mu_r R_eff |F_n|
+  static constexpr const char* name = "liggghts";
+};
+
+/// LAMMPS 29Sep2021 `pair granular hooke ... damping mass_velocity tangential linear_history rolling sds`.
+struct lammps_convention {
+  static constexpr cap_normal_force cap = cap_normal_force::elastic_damping_abs;
+  static constexpr history_update tangential_update = history_update::rotate_then_increment;
+  static constexpr history_update rolling_update = history_update::rotate_then_increment;
+  static constexpr bool damping_in_trial_force = true;
+  static constexpr bool contact_radius_velocity = false;  ///< v_t uses the full radii; torque lever R - delta/2
+  static constexpr int rolling_lever_per_reff = 1;
+  static constexpr const char* name = "lammps";
+};
+
+}  // namespace gelmech::contact

@@ -1,0 +1,128 @@
+// A contact law composed at compile time: normal + cohesion + damping + tangential + rolling. Every piece but
+// the normal one may be an empty `none` type; an absent piece adds no history, no coefficients and no code
+// (`if constexpr`), which tests prove with static_assert on history_size and sizeof(coeffs).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+#include "gelmech/contact/cohesion/none.hpp"
+#include "gelmech/contact/convention.hpp"
+#include "gelmech/contact/damping/none.hpp"
+#include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/rolling/none.hpp"
+#include "gelmech/contact/tangential/none.hpp"
+#include "gelmech/contact/types.hpp"
+
+namespace gelmech::contact {
+
+namespace detail {
+template <class Piece, class = void>
+struct piece_convention {
+  using type = void;
+};
+template <class Piece>
+struct piece_convention<Piece, std::void_t<typename Piece::convention>> {
+  using type = typename Piece::convention;
+};
+template <class A, class B>
+inline constexpr bool conventions_agree =
+    std::is_void_v<A> || std::is_void_v<B> || std::is_same_v<A, B>;
+}  // namespace detail
+
+template <class Normal, class Cohesion = cohesion::none<typename Normal::real>,
+          class Damping = damping::none<typename Normal::real>,
+          class Tangential = tangential::none<typename Normal::real>,
+          class Rolling = rolling::none<typename Normal::real>>
+struct law {
+  using real = typename Normal::real;
+  using normal_type = Normal;
+  using cohesion_type = Cohesion;
+  using damping_type = Damping;
+  using tangential_type = Tangential;
+  using rolling_type = Rolling;
+  using tangential_convention = typename detail::piece_convention<Tangential>::type;
+  using rolling_convention = typename detail::piece_convention<Rolling>::type;
+  static_assert(detail::conventions_agree<tangential_convention, rolling_convention>,
+                "gelmech::contact::law: the tangential and rolling pieces must use the same convention");
+  /// The convention deciding the cap normal force (the seed's when no piece names one).
+  using convention = std::conditional_t<
+      !std::is_void_v<tangential_convention>, tangential_convention,
+      std::conditional_t<!std::is_void_v<rolling_convention>, rolling_convention, seed_convention>>;
+
+  static constexpr std::size_t tangential_offset = 0;
+  static constexpr std::size_t rolling_offset = Tangential::history_size;
+  /// Reals of per-contact history: the sum over the pieces (0 for a frictionless, free-rolling law).
+  static constexpr std::size_t history_size = Tangential::history_size + Rolling::history_size;
+
+  struct params {
+    typename Normal::params normal{};
+    GELMECH_NO_UNIQUE_ADDRESS typename Cohesion::params cohesion{};
+    GELMECH_NO_UNIQUE_ADDRESS typename Damping::params damping{};
+    GELMECH_NO_UNIQUE_ADDRESS typename Tangential::params tangential{};
+    GELMECH_NO_UNIQUE_ADDRESS typename Rolling::params rolling{};
+  };
+  struct coeffs {
+    typename Normal::coeffs normal;
+    GELMECH_NO_UNIQUE_ADDRESS typename Cohesion::coeffs cohesion;
+    GELMECH_NO_UNIQUE_ADDRESS typename Damping::coeffs damping;
+    GELMECH_NO_UNIQUE_ADDRESS typename Tangential::coeffs tangential;
+    GELMECH_NO_UNIQUE_ADDRESS typename Rolling::coeffs rolling;
+  };
+
+  /// Validates every piece's parameters (throws gelmech::invalid_argument) and precomputes coefficients.
+  static coeffs mix(const params& p) {
+    coeffs c{Normal::mix(p.normal), Cohesion::mix(p.cohesion), Damping::mix(p.damping),
+             Tangential::mix(p.tangential), {}};
+    real k_t = 0;
+    if constexpr (Tangential::present) k_t = c.tangential.k_t;
+    c.rolling = Rolling::mix(p.rolling, k_t);
+    return c;
+  }
+
+  /// The normal force that bounds friction and rolling, per the convention.
+  static real cap_force(const force_torque<real>& out) noexcept {
+    if constexpr (convention::cap == cap_normal_force::elastic) {
+      return out.fn_elastic;
+    } else {
+      return std::abs(out.fn_elastic + out.fn_damping);
+    }
+  }
+
+  /// Energies stored in one contact [force length]: the elastic springs, and the cohesive potential -F0 delta
+  /// (the work the attraction did closing the overlap; needed for energy conservation, not elastic).
+  struct energies {
+    real normal = 0, tangential = 0, rolling = 0, cohesion = 0;
+    real elastic() const noexcept { return normal + tangential + rolling; }
+    real total() const noexcept { return elastic() + cohesion; }
+  };
+  static energies energy(const coeffs& c, const pair_state<real>& s, const real* history) noexcept {
+    energies e;
+    e.normal = Normal::energy(c.normal, s.delta);
+    if constexpr (Cohesion::present) e.cohesion = Cohesion::energy(c.cohesion, s.delta);
+    if constexpr (Tangential::present) e.tangential = Tangential::energy(c.tangential, history + tangential_offset);
+    if constexpr (Rolling::present) e.rolling = Rolling::energy(c.rolling, s, history + rolling_offset);
+    return e;
+  }
+
+  /// One contact (delta > 0): fills `out` and updates `history` (history_size Reals, zero for a new contact).
+  /// Update = false computes the force from the stored history without advancing it (engines' step-0 setup).
+  template <bool Update = true>
+  static void apply(const coeffs& c, const pair_state<real>& s, real* history, force_torque<real>& out) noexcept {
+    out = force_torque<real>{};
+    Normal::apply(c.normal, s, out);
+    if constexpr (Cohesion::present) Cohesion::apply(c.cohesion, s, out);
+    if constexpr (Damping::present) Damping::apply(c.damping, s, out);
+    out.force = out.fn_total() * s.n;
+    if constexpr (Tangential::present || Rolling::present) {
+      const real cap = cap_force(out);
+      if constexpr (Tangential::present)
+        Tangential::template apply<Update>(c.tangential, s, Damping::tangential(c.damping, s), cap, history + tangential_offset,
+                          out);
+      if constexpr (Rolling::present) Rolling::template apply<Update>(c.rolling, s, cap, history + rolling_offset, out);
+    }
+  }
+};
+
+}  // namespace gelmech::contact

@@ -1,0 +1,83 @@
+// Rolling piece: the epsd2 family (elastic-plastic spring-dashpot without dashpot). A torsional spring on the
+// relative rolling rotation, M_r = k_r dtheta_r, capped at full mobilisation (Eq. 2-4 of the seed):
+//   seed:      k_r = k_t D^2/4, |M_r| <= mu_r (D/2) k_n delta    with D/2 -> lever = 2 R_eff (= R, equal spheres)
+//   LIGGGHTS:  k_r = k_t R_eff^2, |M_r| <= mu_r R_eff |F_n|       (lever = R_eff; the convention's choice)
+// The normal spin component (torsion) is not resisted. No rolling damping (the seed: "no viscous damping for the
+// rolling mode"). History: the rolling torque M_r itself [force length].
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "gelmech/contact/convention.hpp"
+#include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/types.hpp"
+#include "gelmech/core/error.hpp"
+
+namespace gelmech::contact::rolling {
+
+template <class Real, class Convention = seed_convention>
+struct epsd2 {
+  using convention = Convention;
+  static constexpr std::size_t history_size = 3;  ///< stored rolling torque M_r
+  static constexpr bool present = true;
+  struct params {
+    Real mu_r;     ///< rolling friction coefficient (dimensionless; the seed: 0.5)
+    Real k_t = 0;  ///< tangential stiffness entering k_r; 0 = take the tangential piece's k_t (Eq. 3)
+  };
+  struct coeffs {
+    Real k_t, mu_r;
+  };
+  static coeffs mix(const params& p, Real k_t_of_tangential) {
+    require_nonnegative("gelmech::contact::rolling::epsd2", "mu_r", p.mu_r);
+    require_nonnegative("gelmech::contact::rolling::epsd2", "k_t", p.k_t);
+    const Real k_t = p.k_t > Real(0) ? p.k_t : k_t_of_tangential;
+    require_positive("gelmech::contact::rolling::epsd2", "k_t (from the tangential piece)", k_t);
+    return {k_t, p.mu_r};
+  }
+  /// The rolling lever: 2 R_eff in the seed convention (D/2 for equal spheres), R_eff in LIGGGHTS'.
+  static Real lever(const pair_state<Real>& s) noexcept {
+    return Real(Convention::rolling_lever_per_reff) * s.radius_i * s.radius_j / (s.radius_i + s.radius_j);
+  }
+  /// Rolling stiffness k_r = k_t lever^2 [force length / rad].
+  static Real stiffness(const coeffs& c, const pair_state<Real>& s) noexcept {
+    const Real l = lever(s);
+    return c.k_t * l * l;
+  }
+
+  /// cap = normal force bounding the rolling torque (>= 0). Update = false: evaluate without advancing.
+  template <bool Update = true>
+  static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
+                    force_torque<Real>& out) noexcept {
+    const Real l = lever(s);
+    vec3<Real> m = Eigen::Map<const vec3<Real>>(history);
+    if constexpr (Update) {
+      const Real k_r = c.k_t * l * l;
+      const vec3<Real> w_roll = detail::tangent_part(vec3<Real>(s.omega_i - s.omega_j), s.n);  // no torsion
+      if constexpr (Convention::rolling_update == history_update::rotate_then_increment) {
+        detail::rotate_into_plane(m, s.n);
+      }
+      m += k_r * s.dt * w_roll;  // LIGGGHTS: accumulated, never rotated with the contact
+    }
+    const Real m_crit = c.mu_r * l * cap;
+    const Real mmag2 = m.squaredNorm();
+    if (mmag2 > m_crit * m_crit) {
+      m *= m_crit / std::sqrt(mmag2);
+      out.rolling = true;
+    }
+    if constexpr (Update) {
+      Eigen::Map<vec3<Real>> stored(history);
+      stored = m;
+    }
+    out.torque_i -= m;
+    out.torque_j += m;
+  }
+
+  /// Elastic energy in the rolling spring, |M_r|^2 / (2 k_r).
+  static Real energy(const coeffs& c, const pair_state<Real>& s, const Real* history) noexcept {
+    const Real m2 = history[0] * history[0] + history[1] * history[1] + history[2] * history[2];
+    return m2 / (2 * stiffness(c, s));
+  }
+};
+
+}  // namespace gelmech::contact::rolling

@@ -1,0 +1,21 @@
+// Rolling piece "none": spheres roll freely. An empty type: no history, no instructions.
+#pragma once
+
+#include <cstddef>
+
+#include "gelmech/contact/types.hpp"
+
+namespace gelmech::contact::rolling {
+
+template <class Real>
+struct none {
+  static constexpr std::size_t history_size = 0;
+  static constexpr bool present = false;
+  struct params {};
+  struct coeffs {};
+  static coeffs mix(const params&, Real /*k_t*/) { return {}; }
+  template <bool Update = true>
+  static void apply(const coeffs&, const pair_state<Real>&, Real, Real*, force_torque<Real>&) noexcept {}
+};
+
+}  // namespace gelmech::contact::rolling

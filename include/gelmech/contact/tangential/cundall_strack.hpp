@@ -1,0 +1,101 @@
+// Tangential piece: the Cundall-Strack history spring. The elastic tangential force is -k_t s, s the stored
+// elastic part of the relative tangential displacement of the contact points, bounded by Coulomb's
+// |F_t| <= mu F_cap (the seed: "sliding takes place when F_T >= mu F_N^e"). How s is carried between steps,
+// whether damping enters the capped force and which normal force is F_cap come from the Convention
+// (see convention.hpp and docs/contact.md).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "gelmech/contact/convention.hpp"
+#include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/types.hpp"
+#include "gelmech/core/error.hpp"
+
+namespace gelmech::contact::tangential {
+
+template <class Real, class Convention = seed_convention>
+struct cundall_strack {
+  using convention = Convention;
+  static constexpr std::size_t history_size = 3;  ///< the spring displacement s [D]
+  static constexpr bool present = true;
+  struct params {
+    Real k_t;  ///< tangential stiffness [force/length]; the seed: k_t/k_n = 1
+    Real mu;   ///< Coulomb friction coefficient; the seed: 0.5
+  };
+  struct coeffs {
+    Real k_t, mu;
+  };
+  static coeffs mix(const params& p) {
+    require_positive("gelmech::contact::tangential::cundall_strack", "k_t", p.k_t);
+    require_nonnegative("gelmech::contact::tangential::cundall_strack", "mu", p.mu);
+    return {p.k_t, p.mu};
+  }
+
+  /// Relative tangential velocity of the contact points (i minus j).
+  static vec3<Real> slip_velocity(const pair_state<Real>& s) noexcept {
+    Real lever_i = s.radius_i, lever_j = s.radius_j;
+    if constexpr (Convention::contact_radius_velocity) {
+      lever_i -= Real(0.5) * s.delta;
+      lever_j -= Real(0.5) * s.delta;
+    }
+    const vec3<Real> wr = lever_i * s.omega_i + lever_j * s.omega_j;
+    return s.v_rel - s.v_rel.dot(s.n) * s.n - wr.cross(s.n);
+  }
+
+  /// damp_t = gamma_t m_eff [force/velocity]; cap = normal force bounding friction (>= 0) [force].
+  /// Update = false evaluates the force from the stored spring without advancing or rewriting it (the engines'
+  /// setup force computation at step 0).
+  template <bool Update = true>
+  static void apply(const coeffs& c, const pair_state<Real>& s, Real damp_t, Real cap, Real* history,
+                    force_torque<Real>& out) noexcept {
+    const vec3<Real> vt = slip_velocity(s);
+    const Real f_crit = c.mu * cap;
+    vec3<Real> h = Eigen::Map<const vec3<Real>>(history);
+    if constexpr (Update) {
+      if constexpr (Convention::tangential_update == history_update::rotate_then_increment) {
+        detail::rotate_into_plane(h, s.n);
+        h += vt * s.dt;
+      } else {
+        h = detail::tangent_part(vec3<Real>(h + vt * s.dt), s.n);
+      }
+    }
+    vec3<Real> ft;
+    if constexpr (Convention::damping_in_trial_force) {
+      ft = -c.k_t * h - damp_t * vt;
+      const Real fmag2 = ft.squaredNorm();
+      if (fmag2 > f_crit * f_crit) {
+        ft *= f_crit / std::sqrt(fmag2);
+        h = -(ft + damp_t * vt) / c.k_t;
+        out.sliding = true;
+      }
+    } else {
+      // Spring-only Coulomb test; damping only while sticking (LIGGGHTS 3.8.0).
+      ft = -c.k_t * h;
+      const Real fmag2 = ft.squaredNorm();
+      if (fmag2 > f_crit * f_crit) {
+        h *= f_crit / std::sqrt(fmag2);
+        ft = -c.k_t * h;
+        out.sliding = true;
+      } else {
+        ft -= damp_t * vt;
+      }
+    }
+    if constexpr (Update) {
+      Eigen::Map<vec3<Real>> stored(history);
+      stored = h;
+    }
+    out.force += ft;
+    const vec3<Real> tor = s.n.cross(ft);
+    out.torque_i -= (s.radius_i - Real(0.5) * s.delta) * tor;
+    out.torque_j -= (s.radius_j - Real(0.5) * s.delta) * tor;
+  }
+
+  /// Elastic energy in the tangential spring, k_t |s|^2 / 2.
+  static Real energy(const coeffs& c, const Real* history) noexcept {
+    return Real(0.5) * c.k_t * (history[0] * history[0] + history[1] * history[1] + history[2] * history[2]);
+  }
+};
+
+}  // namespace gelmech::contact::tangential

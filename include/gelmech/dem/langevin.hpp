@@ -1,0 +1,85 @@
+// Brownian motion: a Langevin thermostat on translation and (optionally) rotation of the free particles,
+//   F += -(m/tau) v + sqrt(2 m kT / (tau dt)) xi,      T += -(I/tau) omega + sqrt(2 I kT / (tau dt)) xi',
+// with unit-variance noise xi from Philox keyed by (seed, step, particle id): the same trajectory at any thread
+// count. The default noise is uniform, sqrt(12)(u - 1/2), as LAMMPS' fix langevin (cheaper than Gaussian and
+// equivalent for the thermostat: only the variance per step matters); Gaussian (Box-Muller) is an option.
+// The seed sets kT by V/V0 = 0.6 with V = sqrt(kT/m), i.e. kT = (0.6 V0)^2 m.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include <boost/math/constants/constants.hpp>
+
+#include "gelmech/core/error.hpp"
+#include "gelmech/dem/detail/philox_noise.hpp"
+#include "gelmech/dem/particles.hpp"
+
+namespace gelmech::dem {
+
+/// No thermostat: an empty type; the system compiles no thermostat code.
+struct no_thermostat {
+  static constexpr bool present = false;
+};
+
+enum class noise_kind { uniform, gaussian };
+
+template <class Real>
+struct langevin {
+  static constexpr bool present = true;
+  struct params {
+    Real kT;                      ///< temperature [k_n D^2]
+    Real damp;                    ///< damping time tau [t] (LAMMPS' Tdamp)
+    bool rotational = true;       ///< thermostat the angular velocities too (LAMMPS' `omega yes`)
+    std::uint64_t seed = 4711;    ///< noise seed
+    noise_kind noise = noise_kind::uniform;
+  };
+
+  explicit langevin(const params& p) : p_(p) {
+    constexpr const char* where = "gelmech::dem::langevin";
+    require_nonnegative(where, "kT", p.kT);
+    require_positive(where, "damp", p.damp);
+  }
+
+  const params& parameters() const noexcept { return p_; }
+
+  /// Prepares per-step constants; call once per time step before apply().
+  void begin_step(Real dt, std::uint64_t step) noexcept {
+    step_ = step;
+    const Real var = (p_.noise == noise_kind::uniform) ? Real(12) : Real(1);  // variance of the raw numbers
+    amp_ = std::sqrt(2 * var * p_.kT / (p_.damp * dt));  // times sqrt(m) (or sqrt(I)) per particle
+    inv_damp_ = 1 / p_.damp;
+  }
+
+  /// Adds the thermostat force and torque to free particle i (its id keys the noise).
+  void apply(particles<Real>& ps, std::size_t i) const noexcept {
+    const auto u = detail::uniform8<Real>(p_.seed, step_, static_cast<std::uint64_t>(ps.id[i]), 0);
+    Real xi[6];
+    if (p_.noise == noise_kind::uniform) {
+      for (int k = 0; k < 6; ++k) xi[k] = u[k] - Real(0.5);
+    } else {
+      const Real two_pi = boost::math::constants::two_pi<Real>();
+      for (int k = 0; k < 3; ++k) {
+        const Real r = std::sqrt(-2 * std::log(u[2 * k]));
+        xi[2 * k] = r * std::cos(two_pi * u[2 * k + 1]);
+        xi[2 * k + 1] = r * std::sin(two_pi * u[2 * k + 1]);
+      }
+    }
+    const Real m = ps.mass[i];
+    const Real gf = amp_ * std::sqrt(m);
+    for (int k = 0; k < 3; ++k) ps.f[3 * i + k] += -m * inv_damp_ * ps.v[3 * i + k] + gf * xi[k];
+    if (p_.rotational) {
+      const Real inertia = Real(0.4) * m * ps.radius[i] * ps.radius[i];
+      const Real gt = amp_ * std::sqrt(inertia);
+      for (int k = 0; k < 3; ++k)
+        ps.torque[3 * i + k] += -inertia * inv_damp_ * ps.omega[3 * i + k] + gt * xi[3 + k];
+    }
+  }
+
+ private:
+  params p_;
+  std::uint64_t step_ = 0;
+  Real amp_ = 0, inv_damp_ = 0;
+};
+
+}  // namespace gelmech::dem

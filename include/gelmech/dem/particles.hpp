@@ -1,0 +1,83 @@
+// Particles in structure-of-arrays storage: one contiguous array per quantity, vectors stored xyz-interleaved
+// (x[3*i + k]), so kernels are plain loops over spans. Solid spheres (I = 0.4 m R^2). Each particle is free
+// (integrated), frozen (never moves) or prescribed (moves with its own constant velocity: the seed's wall layers).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gelmech/core/error.hpp"
+
+namespace gelmech::dem {
+
+/// How a particle moves.
+enum class motion : std::uint8_t {
+  free = 0,        ///< velocity Verlet with rotation
+  frozen = 1,      ///< fixed in place, zero velocity (a static wall particle)
+  prescribed = 2,  ///< x += v dt with its velocity held (a moving wall particle); not rotated
+};
+
+template <class Real>
+struct particles {
+  std::vector<std::int64_t> id;     ///< user's id, unique
+  std::vector<Real> x;              ///< position [D], 3 per particle (wrapped into periodic boxes on rebuilds)
+  std::vector<Real> v;              ///< velocity [D/t]
+  std::vector<Real> omega;          ///< angular velocity [1/t]
+  std::vector<Real> f;              ///< total force [k_n D] (contacts + external fields + thermostat)
+  std::vector<Real> torque;         ///< total torque [k_n D^2]
+  std::vector<Real> radius;         ///< [D]
+  std::vector<Real> mass;           ///< [m]
+  std::vector<motion> mode;         ///< free / frozen / prescribed
+  std::vector<std::int32_t> group;  ///< user label (e.g. 0 network, 1 bottom wall, 2 top wall) for tallies
+  std::vector<std::int32_t> image;  ///< periodic image counts, 3 per particle: unwrapped = x + image * L
+
+  std::size_t size() const noexcept { return id.size(); }
+
+  /// Appends one particle; returns its index. Throws gelmech::invalid_argument for a bad radius or mass.
+  std::size_t add(std::int64_t pid, const std::array<Real, 3>& pos, Real rad, Real m, motion how = motion::free,
+                  std::int32_t grp = 0, const std::array<Real, 3>& vel = {}, const std::array<Real, 3>& w = {}) {
+    constexpr const char* where = "gelmech::dem::particles::add";
+    require_positive(where, "radius", rad);
+    require_positive(where, "mass", m);
+    for (int k = 0; k < 3; ++k) {
+      require_finite(where, "x", pos[k]);
+      require_finite(where, "v", vel[k]);
+      require_finite(where, "omega", w[k]);
+    }
+    id.push_back(pid);
+    for (int k = 0; k < 3; ++k) {
+      x.push_back(pos[k]);
+      v.push_back(how == motion::frozen ? Real(0) : vel[k]);
+      omega.push_back(how == motion::free ? w[k] : Real(0));
+      f.push_back(0);
+      torque.push_back(0);
+      image.push_back(0);
+    }
+    radius.push_back(rad);
+    mass.push_back(m);
+    mode.push_back(how);
+    group.push_back(grp);
+    return id.size() - 1;
+  }
+
+  void reserve(std::size_t n) {
+    id.reserve(n);
+    for (auto* a : {&x, &v, &omega, &f, &torque}) a->reserve(3 * n);
+    image.reserve(3 * n);
+    radius.reserve(n);
+    mass.reserve(n);
+    mode.reserve(n);
+    group.reserve(n);
+  }
+
+  /// Unwrapped position component k of particle i.
+  template <class Box>
+  Real unwrapped(std::size_t i, int k, const Box& b) const noexcept {
+    return x[3 * i + k] + Real(image[3 * i + k]) * b.length(k);
+  }
+};
+
+}  // namespace gelmech::dem

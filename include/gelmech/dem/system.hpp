@@ -1,0 +1,508 @@
+// The DEM kernel: velocity Verlet with rotation (LAMMPS/LIGGGHTS `nve/sphere`, I = 0.4 m R^2) for spheres that
+// interact through a compile-time contact law, with a Verlet neighbour list, contact history carried across
+// rebuilds, periodic x-y, particle walls (frozen or prescribed-velocity particles), gravity, an optional
+// thermostat and OpenMP. Every loop is over rows or particles that are independent, and each particle's force is
+// summed in a fixed order (its own row, then its transposed row), so results are bitwise the same at any thread
+// count. No allocation per step (only at neighbour rebuilds).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "gelmech/contact/law.hpp"
+#include "gelmech/contact/time_step.hpp"
+#include "gelmech/core/assert.hpp"
+#include "gelmech/core/error.hpp"
+#include "gelmech/dem/box.hpp"
+#include "gelmech/dem/detail/omp.hpp"
+#include "gelmech/dem/langevin.hpp"
+#include "gelmech/dem/neighbor_list.hpp"
+#include "gelmech/dem/particles.hpp"
+
+namespace gelmech::dem {
+
+/// Run settings. Units: reduced (D, m, k_n) or any consistent system.
+template <class Real>
+struct settings {
+  Real dt = 0;                       ///< time step [t]; must not exceed max_dt_fraction x the critical step
+  Real skin = Real(0.1);             ///< neighbour skin [D]; lists are rebuilt when a particle moved > skin/2
+  std::array<Real, 3> gravity{};     ///< acceleration on free particles [D/t^2]
+  int sort_every = 20;               ///< spatially sort the particle arrays every this many rebuilds (0: never)
+  Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
+};
+
+/// Extra-force hook that does nothing (the default of step()).
+struct no_extra_forces {
+  template <class System>
+  void operator()(System&) const noexcept {}
+};
+
+template <class Law, class Thermostat = no_thermostat>
+class system {
+ public:
+  using law_type = Law;
+  using real = typename Law::real;
+  using Real = real;
+  using vec3 = contact::vec3<Real>;
+  static constexpr std::size_t history_size = Law::history_size;
+
+  system(particles<Real> ps, const box<Real>& b, const typename Law::params& law_params, const settings<Real>& s,
+         Thermostat thermostat = Thermostat{})
+      : p_(std::move(ps)), box_(b), set_(s), coeffs_(Law::mix(law_params)), thermo_(std::move(thermostat)) {
+    constexpr const char* where = "gelmech::dem::system";
+    box_.validate(where);
+    require_positive(where, "dt", set_.dt);
+    require_nonnegative(where, "skin", set_.skin);
+    require_positive(where, "max_dt_fraction", set_.max_dt_fraction);
+    for (int k = 0; k < 3; ++k) require_finite(where, "gravity", set_.gravity[k]);
+    check_ids();
+    check_time_step();
+    precompute_integration_factors();
+    rebuild();
+    no_extra_forces none;
+    compute_forces<false>(none);  // step-0 setup: forces from the current state, history untouched
+  }
+
+  // ---- running --------------------------------------------------------------------------------------------
+
+  /// One velocity-Verlet step. `extra(system&)` may add external forces after the contact forces (before the
+  /// thermostat and the second half kick), e.g. an applied load.
+  template <class Extra = no_extra_forces>
+  void step(Extra&& extra = Extra{}) {
+    initial_integrate();
+    if (max_displacement2_ > Real(0.25) * set_.skin * set_.skin) rebuild();
+    ++step_;
+    compute_forces<true>(extra);
+    final_integrate();
+  }
+
+  template <class Extra = no_extra_forces>
+  void run(std::size_t nsteps, Extra&& extra = Extra{}) {
+    for (std::size_t k = 0; k < nsteps; ++k) step(extra);
+  }
+
+  // ---- state ----------------------------------------------------------------------------------------------
+
+  const particles<Real>& state() const noexcept { return p_; }
+  /// Mutable access (e.g. to change a wall's velocity); positions changed by more than skin/2 need rebuild().
+  particles<Real>& state_mut() noexcept { return p_; }
+  const box<Real>& domain() const noexcept { return box_; }
+  const settings<Real>& config() const noexcept { return set_; }
+  const typename Law::coeffs& coeffs() const noexcept { return coeffs_; }
+  Thermostat& thermostat() noexcept { return thermo_; }
+  std::uint64_t step_count() const noexcept { return step_; }
+  Real time() const noexcept { return Real(step_) * set_.dt; }
+  const neighbor_list<Real>& neighbors() const noexcept { return nl_; }
+  std::size_t rebuilds() const noexcept { return nl_.builds; }
+
+  /// Index of the particle with user id `pid` (arrays are reordered by spatial sorting). Throws if absent.
+  std::size_t index_of(std::int64_t pid) const {
+    const auto it = index_.find(pid);
+    if (it == index_.end()) throw_invalid_argument("gelmech::dem::system::index_of", "id", pid, "is not a particle");
+    return it->second;
+  }
+
+  /// The critical time step of this law for these particles.
+  contact::time_step_limit<Real> time_step_limit() const {
+    return contact::critical_time_step<Law>(coeffs_, species());
+  }
+
+  /// Sets the velocity of all prescribed particles of a group (e.g. stop or reverse a wall).
+  void set_group_velocity(std::int32_t grp, const std::array<Real, 3>& vel) {
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.group[i] == grp && p_.mode[i] == motion::prescribed)
+        for (int k = 0; k < 3; ++k) p_.v[3 * i + k] = vel[k];
+  }
+
+  /// Forces the neighbour list to be rebuilt now (after moving particles by hand).
+  void rebuild() {
+    wrap_positions();
+    if (set_.sort_every > 0 && nl_.builds > 0 && nl_.builds % static_cast<std::size_t>(set_.sort_every) == 0)
+      sort_spatially();
+    std::swap(nl_, old_nl_);  // the previous list (rows by the previous order) is kept for the transfer
+    history_.swap(old_history_);
+    active_.swap(old_active_);
+    nl_.builds = old_nl_.builds;
+    nl_.build(p_, box_, set_.skin);
+    const std::size_t e = nl_.entries();
+    history_.assign(e * history_size, Real(0));
+    active_.assign(e, 0);
+    jbuf_.assign(e * 6, Real(0));
+    transfer_history();
+    old_ids_ = p_.id;
+    x_build_ = p_.x;
+    max_displacement2_ = 0;
+  }
+
+  // ---- observers ------------------------------------------------------------------------------------------
+
+  /// Visits every contact (overlap > 0): f(i, j, const pair_state&, const force_torque-like force on i,
+  /// const Real* history). The force is the one of the last step; the state is recomputed from positions.
+  template <class F>
+  void for_each_contact(F&& f) const {
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e) {
+        if (!active_[e]) continue;
+        const std::size_t j = nl_.partner[e];
+        contact::pair_state<Real> s;
+        if (!geometry(i, j, nl_.shift[e], s)) continue;
+        const vec3 force(-jbuf_[6 * e], -jbuf_[6 * e + 1], -jbuf_[6 * e + 2]);
+        f(i, j, s, force, history_.data() + e * history_size);
+      }
+  }
+
+  /// Number of contacts per particle (overlap > 0).
+  std::vector<int> contact_numbers() const {
+    std::vector<int> z(p_.size(), 0);
+    for_each_contact([&](std::size_t i, std::size_t j, const auto&, const auto&, const Real*) {
+      ++z[i];
+      ++z[j];
+    });
+    return z;
+  }
+
+  /// Sum of the forces on the particles of a group (e.g. a wall layer) [k_n D].
+  std::array<Real, 3> group_force(std::int32_t grp) const {
+    std::array<Real, 3> s{};
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.group[i] == grp)
+        for (int k = 0; k < 3; ++k) s[k] += p_.f[3 * i + k];
+    return s;
+  }
+
+  struct energy_report {
+    Real kinetic = 0, rotational = 0, normal = 0, tangential = 0, rolling = 0, cohesion = 0, gravity = 0;
+    Real elastic() const noexcept { return normal + tangential + rolling; }
+    Real total() const noexcept { return kinetic + rotational + elastic() + cohesion + gravity; }
+  };
+
+  /// Kinetic (free particles), elastic (per spring), cohesive and gravitational (relative to z = 0) energies.
+  energy_report energies() const {
+    energy_report r;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      if (p_.mode[i] != motion::free) continue;
+      const Real m = p_.mass[i];
+      const Real inertia = Real(0.4) * m * p_.radius[i] * p_.radius[i];
+      Real v2 = 0, w2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        v2 += p_.v[3 * i + k] * p_.v[3 * i + k];
+        w2 += p_.omega[3 * i + k] * p_.omega[3 * i + k];
+        r.gravity -= m * set_.gravity[k] * p_.unwrapped(i, k, box_);
+      }
+      r.kinetic += Real(0.5) * m * v2;
+      r.rotational += Real(0.5) * inertia * w2;
+    }
+    for_each_contact([&](std::size_t, std::size_t, const auto& s, const auto&, const Real* h) {
+      const auto e = Law::energy(coeffs_, s, h);
+      r.normal += e.normal;
+      r.tangential += e.tangential;
+      r.rolling += e.rolling;
+      r.cohesion += e.cohesion;
+    });
+    return r;
+  }
+
+ private:
+  particles<Real> p_;
+  box<Real> box_;
+  settings<Real> set_;
+  typename Law::coeffs coeffs_;
+  Thermostat thermo_;
+  neighbor_list<Real> nl_;
+  std::vector<Real> history_;       // entries x history_size
+  std::vector<std::uint8_t> active_;  // entry in contact at the last force evaluation
+  std::vector<Real> jbuf_;          // entries x 6: force and torque on the partner (second particle)
+  std::vector<Real> x_build_;       // positions at the last build
+  neighbor_list<Real> old_nl_;       // the list before the last rebuild, for the history transfer
+  std::vector<Real> old_history_;
+  std::vector<std::uint8_t> old_active_;
+  std::vector<std::int64_t> old_ids_;  // ids in the order of old_nl_
+  std::vector<Real> dtfm_, dtirot_;  // per-particle half-kick factors dt/(2m), dt/(2 I / R^2 ... ) see below
+  std::unordered_map<std::int64_t, std::size_t> index_;
+  std::array<std::array<Real, 3>, 27> shift_table_{};
+  Real max_displacement2_ = 0;
+  std::uint64_t step_ = 0;
+
+  void check_ids() {
+    index_.clear();
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (!index_.emplace(p_.id[i], i).second)
+        throw_invalid_argument("gelmech::dem::system", "id", p_.id[i], "is not unique");
+  }
+
+  std::vector<contact::sphere_species<Real>> species() const {
+    std::vector<contact::sphere_species<Real>> sp;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const contact::sphere_species<Real> s{p_.radius[i], p_.mass[i]};
+      const bool seen = std::any_of(sp.begin(), sp.end(),
+                                    [&](const auto& t) { return t.radius == s.radius && t.mass == s.mass; });
+      if (!seen) sp.push_back(s);
+      if (sp.size() >= 32) break;  // polydisperse sets: the first 32 species bound the analysis cost
+    }
+    if (sp.empty()) sp.push_back({Real(0.5), Real(1)});
+    return sp;
+  }
+
+  void check_time_step() {
+    if (p_.size() == 0) return;
+    const auto lim = time_step_limit();
+    const Real allowed = set_.max_dt_fraction * lim.dt_critical;
+    if (set_.dt > allowed) {
+      throw_invalid_argument("gelmech::dem::system", "dt", set_.dt,
+                             ("exceeds the safe limit " + gelmech::detail::format_value(allowed) + " = " +
+                              gelmech::detail::format_value(set_.max_dt_fraction) + " x the critical step " +
+                              gelmech::detail::format_value(lim.dt_critical) + " of the " + lim.mode + " mode")
+                                 .c_str());
+    }
+  }
+
+  // nve/sphere: v += dt/(2m) f ; omega += dt/(2 * 0.4 m R^2) torque. Factors formed as LAMMPS does:
+  // dtf = 0.5 dt, dtfm = dtf / m, dtirotate = (dtf / 0.4) / (R^2 m).
+  void precompute_integration_factors() {
+    const std::size_t n = p_.size();
+    dtfm_.resize(n);
+    dtirot_.resize(n);
+    const Real dtf = Real(0.5) * set_.dt;
+    const Real dtfrot = dtf / Real(0.4);
+    for (std::size_t i = 0; i < n; ++i) {
+      dtfm_[i] = dtf / p_.mass[i];
+      dtirot_[i] = dtfrot / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
+    }
+    for (int c = 0; c < 27; ++c) {
+      const int s[3] = {c % 3 - 1, (c / 3) % 3 - 1, c / 9 - 1};
+      for (int d = 0; d < 3; ++d) shift_table_[c][d] = Real(s[d]) * box_.length(d);
+    }
+  }
+
+  void wrap_positions() {
+    for (int d = 0; d < 3; ++d) {
+      if (!box_.periodic[d]) continue;
+      const Real lo = box_.lo[d], len = box_.length(d);
+      for (std::size_t i = 0; i < p_.size(); ++i) {
+        Real& x = p_.x[3 * i + d];
+        if (x < lo || x >= box_.hi[d]) {
+          const Real k = std::floor((x - lo) / len);
+          x -= k * len;
+          if (x >= box_.hi[d]) x -= len;  // rounding at the upper edge
+          if (x < lo) x = lo;
+          p_.image[3 * i + d] += static_cast<std::int32_t>(k);
+        }
+      }
+    }
+  }
+
+  // Reorders all per-particle arrays by neighbour-list cell (the previous build's bins), for memory locality.
+  void sort_spatially() {
+    const std::size_t n = p_.size();
+    const auto& cells = nl_.cell_of();
+    if (cells.size() != n) return;
+    std::vector<std::size_t> perm(n);
+    for (std::size_t i = 0; i < n; ++i) perm[i] = i;
+    std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return cells[a] < cells[b]; });
+    auto apply1 = [&](auto& a) {
+      auto tmp = a;
+      for (std::size_t i = 0; i < n; ++i) a[i] = tmp[perm[i]];
+    };
+    auto apply3 = [&](auto& a) {
+      auto tmp = a;
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) a[3 * i + k] = tmp[3 * perm[i] + k];
+    };
+    apply1(p_.id);
+    apply3(p_.x);
+    apply3(p_.v);
+    apply3(p_.omega);
+    apply3(p_.f);
+    apply3(p_.torque);
+    apply3(p_.image);
+    apply1(p_.radius);
+    apply1(p_.mass);
+    apply1(p_.mode);
+    apply1(p_.group);
+    apply1(dtfm_);
+    apply1(dtirot_);
+    for (std::size_t i = 0; i < n; ++i) index_[p_.id[i]] = i;
+  }
+
+  // Carries each contact's history from the old list to the new one by pair identity (ids): pairs are oriented
+  // by id in both, so the history is copied unchanged. Old entries are looked up in the row of the smaller-id
+  // particle, which is short (its neighbours within the skin).
+  void transfer_history() {
+    if (old_nl_.entries() == 0) return;
+    const neighbor_list<Real>& old_nl = old_nl_;
+    // old index of each id
+    std::unordered_map<std::int64_t, std::uint32_t> old_index;
+    old_index.reserve(old_ids_.size());
+    for (std::size_t k = 0; k < old_ids_.size(); ++k) old_index.emplace(old_ids_[k], static_cast<std::uint32_t>(k));
+    const std::size_t n = p_.size();
+    GELMECH_OMP(omp parallel for schedule(static))
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      const auto it = old_index.find(p_.id[i]);
+      if (it == old_index.end()) continue;
+      const std::uint32_t oi = it->second;
+      for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e) {
+        const std::int64_t pj = p_.id[nl_.partner[e]];
+        for (std::uint32_t oe = old_nl.offsets[oi]; oe < old_nl.offsets[oi + 1]; ++oe) {
+          if (old_ids_[old_nl.partner[oe]] != pj) continue;
+          if (old_active_[oe]) {
+            active_[e] = 1;  // its partner-side buffer is refilled by the next force evaluation
+            for (std::size_t h = 0; h < history_size; ++h)
+              history_[e * history_size + h] = old_history_[oe * history_size + h];
+          }
+          break;
+        }
+      }
+    }
+  }
+
+  // Contact geometry of entry (i, j, shift); false when the spheres do not overlap.
+  bool geometry(std::size_t i, std::size_t j, std::uint8_t shift, contact::pair_state<Real>& s) const noexcept {
+    const Real* xi = &p_.x[3 * i];
+    const Real* xj = &p_.x[3 * j];
+    const auto& sh = shift_table_[shift];
+    const Real dx = xi[0] - (xj[0] + sh[0]);
+    const Real dy = xi[1] - (xj[1] + sh[1]);
+    const Real dz = xi[2] - (xj[2] + sh[2]);
+    const Real rsq = dx * dx + dy * dy + dz * dz;
+    const Real radsum = p_.radius[i] + p_.radius[j];
+    if (rsq >= radsum * radsum) return false;
+    const Real r = std::sqrt(rsq);
+    const Real rinv = 1 / r;
+    s.n = vec3(dx * rinv, dy * rinv, dz * rinv);
+    s.r = r;
+    s.delta = radsum - r;
+    s.radius_i = p_.radius[i];
+    s.radius_j = p_.radius[j];
+    const Real mi = p_.mass[i], mj = p_.mass[j];
+    s.m_eff = mi * mj / (mi + mj);
+    s.v_rel = vec3(p_.v[3 * i] - p_.v[3 * j], p_.v[3 * i + 1] - p_.v[3 * j + 1], p_.v[3 * i + 2] - p_.v[3 * j + 2]);
+    s.omega_i = vec3(p_.omega[3 * i], p_.omega[3 * i + 1], p_.omega[3 * i + 2]);
+    s.omega_j = vec3(p_.omega[3 * j], p_.omega[3 * j + 1], p_.omega[3 * j + 2]);
+    s.dt = set_.dt;
+    return true;
+  }
+
+  void initial_integrate() {
+    const std::size_t n = p_.size();
+    const Real dt = set_.dt;
+    Real maxd2 = 0;
+    GELMECH_OMP(omp parallel for schedule(static) reduction(max : maxd2))
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      Real* x = &p_.x[3 * i];
+      Real* v = &p_.v[3 * i];
+      if (p_.mode[i] == motion::free) {
+        const Real dtfm = dtfm_[i];
+        const Real dtirot = dtirot_[i];
+        for (int k = 0; k < 3; ++k) {
+          v[k] += dtfm * p_.f[3 * i + k];
+          x[k] += dt * v[k];
+          p_.omega[3 * i + k] += dtirot * p_.torque[3 * i + k];
+        }
+      } else if (p_.mode[i] == motion::prescribed) {
+        for (int k = 0; k < 3; ++k) x[k] += dt * v[k];
+      }
+      Real d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        const Real d = x[k] - x_build_[3 * i + k];
+        d2 += d * d;
+      }
+      maxd2 = std::max(maxd2, d2);
+    }
+    max_displacement2_ = maxd2;
+  }
+
+  void final_integrate() {
+    const std::size_t n = p_.size();
+    GELMECH_OMP(omp parallel for schedule(static))
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (p_.mode[i] != motion::free) continue;
+      const Real dtfm = dtfm_[i];
+      const Real dtirot = dtirot_[i];
+      for (int k = 0; k < 3; ++k) {
+        p_.v[3 * i + k] += dtfm * p_.f[3 * i + k];
+        p_.omega[3 * i + k] += dtirot * p_.torque[3 * i + k];
+      }
+    }
+  }
+
+  // Contact forces (rows in parallel), then per particle: gather the partner side, gravity, user forces and
+  // the thermostat. Update = false is the engines' setup evaluation (history not advanced).
+  template <bool Update, class Extra>
+  void compute_forces(Extra& extra) {
+    const std::size_t n = p_.size();
+    GELMECH_OMP(omp parallel for schedule(static))
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      vec3 fi = vec3::Zero(), ti = vec3::Zero();
+      for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e) {
+        const std::size_t j = nl_.partner[e];
+        contact::pair_state<Real> s;
+        Real* hist = history_.data() + std::size_t(e) * history_size;
+        Real* jb = &jbuf_[6 * std::size_t(e)];
+        if (!geometry(i, j, nl_.shift[e], s)) {
+          if (active_[e]) {  // contact opened: history and partner-side forces reset
+            if constexpr (Update) {
+              for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
+            }
+            for (int k = 0; k < 6; ++k) jb[k] = 0;
+            active_[e] = 0;
+          }
+          continue;
+        }
+        contact::force_torque<Real> out;
+        Law::template apply<Update>(coeffs_, s, hist, out);
+        active_[e] = 1;
+        fi += out.force;
+        ti += out.torque_i;
+        for (int k = 0; k < 3; ++k) {
+          jb[k] = -out.force[k];
+          jb[3 + k] = out.torque_j[k];
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        p_.f[3 * i + k] = fi[k];
+        p_.torque[3 * i + k] = ti[k];
+      }
+    }
+    const bool has_gravity = set_.gravity[0] != 0 || set_.gravity[1] != 0 || set_.gravity[2] != 0;
+    if constexpr (Thermostat::present) thermo_.begin_step(set_.dt, step_);
+    GELMECH_OMP(omp parallel for schedule(static))
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      Real* f = &p_.f[3 * i];
+      Real* t = &p_.torque[3 * i];
+      for (std::uint32_t k = nl_.t_offsets[i]; k < nl_.t_offsets[i + 1]; ++k) {
+        const Real* jb = &jbuf_[6 * std::size_t(nl_.t_entry[k])];
+        for (int d = 0; d < 3; ++d) {
+          f[d] += jb[d];
+          t[d] += jb[3 + d];
+        }
+      }
+      if (has_gravity && p_.mode[i] == motion::free)
+        for (int d = 0; d < 3; ++d) f[d] += p_.mass[i] * set_.gravity[d];
+    }
+    extra(*this);
+    if constexpr (Thermostat::present) {
+      if constexpr (Update) {
+        GELMECH_OMP(omp parallel for schedule(static))
+        for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+          const auto i = static_cast<std::size_t>(ii);
+          if (p_.mode[i] == motion::free) thermo_.apply(p_, i);
+        }
+      }
+    }
+  }
+};
+
+}  // namespace gelmech::dem
