@@ -1,0 +1,250 @@
+#!/usr/bin/python3
+"""Write the engine-oracle scene files <scene>.json (the single source of truth for the reference runs).
+
+usage: /usr/bin/python3 gen_scenes.py [--out DIR]     (default: the directory of this script)
+
+Deterministic: the random parts (cluster jitter, velocities, spins) come from random.Random(seed) with the
+seed recorded in each scene's "generator" block. Floats are written with repr() (shortest round-trip form),
+so every number parses back to the same IEEE double in Python, strtod/atof and nlohmann::json.
+Standard library only (CI has no numpy).
+"""
+import argparse
+import json
+import math
+import os
+import random
+
+PI = 3.14159265358979323846       # MY_PI in both engines (math_const.h)
+RHO = 6.0 / math.pi               # density giving m = 1 for D = 1 (up to rounding, see engine_mass)
+SCHEMA = "gelmech-engine-scene/1"
+
+# contact law shared by the equal-sphere validation scenes (the LIGGGHTS validate_*.in parameters)
+LIG = {"kn": 1.0, "kt": 1.0, "gamman": 0.5, "gammat": 0.5, "mu": 0.5, "mu_r": 0.5,
+       "contact_distance_factor": 1.05}
+# LAMMPS pair granular equivalent: damp = gamman (damping mass_velocity), xgammat = gammat/gamman,
+# rolling sds kR = kt, muR = mu_r (both give k_r = k_t R_eff^2 and cap mu_r R_eff |F_n|), no table.
+LMP = {"kn": 1.0, "damp": 0.5, "kt": 1.0, "xgammat": 1.0, "mu": 0.5,
+       "kR": 1.0, "gammaR": 0.0, "muR": 0.5, "F0": 0.0}
+
+
+def engine_mass(diameter, density):
+    """Mass exactly as both engines compute it from read_data's diameter and density (see docs/engines.md):
+    LIGGGHTS AtomVecSphere::data_atom:   ((((4*PI/3)*r)*r)*r)*rho,  r = 0.5*d
+    LAMMPS   AtomVecSphere::data_atom_post: rho * ((((4*PI/3)*r)*r)*r)
+    Both are evaluated here; they agree for every particle we use (checked), and the engines' own value
+    is checked again against a dump by make_reference.py."""
+    r = 0.5 * diameter
+    c = 4.0 * PI / 3.0
+    m_lig = c * r * r * r * density
+    m_lmp = density * (c * r * r * r)
+    assert m_lig == m_lmp, (diameter, density, m_lig, m_lmp)
+    return m_lig
+
+
+def particle(pid, x, v=(0.0, 0.0, 0.0), w=(0.0, 0.0, 0.0), role="free", move=None, d=1.0, rho=RHO):
+    p = {"id": pid, "diameter": d, "density": rho, "mass": engine_mass(d, rho),
+         "x": [float(c) for c in x], "v": [float(c) for c in v], "omega": [float(c) for c in w], "role": role}
+    if role == "moving":
+        p["move_velocity"] = [float(c) for c in move]
+        p["v"] = [float(c) for c in move]   # consistent at step 0 (fix move sets v only from step 1 on)
+    return p
+
+
+def base(name, desc, nsteps, box_lo, box_hi, periodic, engines, particles, lig=None, lmp=None,
+         gravity=None, spring=None, dt=0.02, skin=0.25, seed=None, extra=None):
+    s = {
+        "schema": SCHEMA,
+        "name": name,
+        "description": desc,
+        "units": "lj",
+        "dt": dt,
+        "nsteps": nsteps,
+        "skin": skin,
+        "box": {"lo": [float(c) for c in box_lo], "hi": [float(c) for c in box_hi], "periodic": periodic},
+        "engines": engines,
+        "contact": {},
+        "external": {"gravity": gravity, "pair_spring": spring},
+        "output": {
+            "every": 1,
+            "columns": ["id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz",
+                        "fx", "fy", "fz", "tx", "ty", "tz"],
+            "unwrapped": any(periodic),
+            "frames": nsteps + 1,
+            "atoms": len(particles),
+        },
+        "generator": {"script": "gen_scenes.py", "seed": seed},
+        "particles": particles,
+    }
+    if "liggghts" in engines:
+        s["contact"]["liggghts"] = dict(lig or LIG)
+    if "lammps" in engines:
+        s["contact"]["lammps"] = dict(lmp or LMP)
+    if extra:
+        s.update(extra)
+    return s
+
+
+def two_body_box():
+    return [-10.0, -10.0, -10.0], [10.0, 10.0, 10.0], [False, False, False]
+
+
+def spring_K():
+    return {"K": 0.02 / 0.98, "ids": [1, 2],
+            "note": "F_1 = K (x_2 - x_1), F_2 = -F_1; K = 0.02/0.98 balances k_n delta at delta = 0.02"}
+
+
+def scenes():
+    out = []
+    lo, hi, per = two_body_box()
+    both = ["liggghts", "lammps"]
+
+    out.append(base("headon", "head-on collision: gap 0.2, closing speed 0.2, contact for ~2.3 time units "
+                    "(LIGGGHTS validate_a)", 400, lo, hi, per, both,
+                    [particle(1, (-0.6, 0.0, 0.0), v=(0.1, 0.0, 0.0)),
+                     particle(2, (0.6, 0.0, 0.0), v=(-0.1, 0.0, 0.0))]))
+
+    out.append(base("oblique_spin", "oblique collision, impact parameter 0.5, sphere 1 spins "
+                    "(wx = 0.1, wz = 0.2): friction and rolling in a transient contact (validate_a2)",
+                    400, lo, hi, per, both,
+                    [particle(1, (-0.6, -0.25, 0.0), v=(0.1, 0.0, 0.0), w=(0.1, 0.0, 0.2)),
+                     particle(2, (0.6, 0.25, 0.0), v=(-0.1, 0.0, 0.0))]))
+
+    out.append(base("sliding", "pair in contact (overlap 0.02) held by the central spring F_1 = K (x_2 - x_1); "
+                    "relative tangential velocity 0.3 along y: Coulomb cap reached, sustained sliding until "
+                    "friction spins the spheres up (validate_b)", 1500, lo, hi, per, both,
+                    [particle(1, (-0.49, 0.0, 0.0), v=(0.0, -0.15, 0.0)),
+                     particle(2, (0.49, 0.0, 0.0), v=(0.0, 0.15, 0.0))], spring=spring_K()))
+
+    out.append(base("rolling_cap", "pair in contact (overlap 0.02) held by the central spring; counter-rotation "
+                    "about z (w1z = +0.1, w2z = -0.1, pure rolling) plus twist w1x = 0.05: rolling spring "
+                    "reaches its cap (validate_c)", 1500, lo, hi, per, both,
+                    [particle(1, (-0.49, 0.0, 0.0), w=(0.05, 0.0, 0.1)),
+                     particle(2, (0.49, 0.0, 0.0), w=(0.0, 0.0, -0.1))], spring=spring_K()))
+
+    # 5. wall_layer: two free spheres under gravity on a 4x4 square layer of frozen wall spheres (spacing 1)
+    walls = []
+    pid = 3
+    for iy in range(4):
+        for ix in range(4):
+            walls.append(particle(pid, (-1.5 + ix, -1.5 + iy, 0.0), role="frozen"))
+            pid += 1
+    free = [particle(1, (-1.0, -1.0, 0.74), v=(0.1, 0.05, 0.0), w=(0.0, 0.0, 0.2)),
+            particle(2, (1.0, 0.0, 0.74), v=(-0.05, 0.08, 0.0), w=(0.3, -0.1, 0.0))]
+    out.append(base("wall_layer", "two free spheres under gravity (g = 0.05, -z) dropped just above the "
+                    "hollows of a 4x4 square layer of frozen wall spheres (spacing 1.0, z = 0); initial "
+                    "tangential velocity and spin: they slide, roll and rattle over the layer",
+                    400, [-4.0, -4.0, -2.0], [4.0, 4.0, 4.0], [False, False, False], both, free + walls,
+                    gravity=[0.0, 0.0, -0.05]))
+
+    # 6. cluster: 50 free particles in a periodic 3x3 column between a frozen bottom layer and a top layer
+    #    moving down at V0; jittered lattice with small overlaps (also across the periodic boundary)
+    seed = 20261213
+    rng = random.Random(seed)
+    L = 3.0
+    V0 = 0.02
+    jit = 0.04
+    nlayer = 6
+    dz = 0.97
+    z1 = 0.70
+    sites = []
+    for k in range(nlayer):
+        for iy in range(3):
+            for ix in range(3):
+                sites.append((-1.5 + ix, -1.5 + iy, z1 + dz * k))
+    drop = set(rng.sample(range(len(sites)), len(sites) - 50))
+
+    def wrap(c):  # into [-L/2, L/2): exact for |c| < L (Sterbenz)
+        if c < -0.5 * L:
+            c += L
+        elif c >= 0.5 * L:
+            c -= L
+        return c
+
+    free = []
+    pid = 1
+    for n, (sx, sy, sz) in enumerate(sites):
+        if n in drop:
+            continue
+        x = wrap(sx + rng.uniform(-jit, jit))
+        y = wrap(sy + rng.uniform(-jit, jit))
+        z = sz + rng.uniform(-jit, jit)
+        v = tuple(rng.uniform(-0.05, 0.05) for _ in range(3))
+        w = tuple(rng.uniform(-0.1, 0.1) for _ in range(3))
+        free.append(particle(pid, (x, y, z), v=v, w=w))
+        pid += 1
+    bottom, top = [], []
+    ztop = z1 + dz * (nlayer - 1) + 0.70
+    for iy in range(3):
+        for ix in range(3):
+            bottom.append(particle(pid, (-1.0 + ix, -1.0 + iy, 0.0), role="frozen"))
+            pid += 1
+    for iy in range(3):
+        for ix in range(3):
+            top.append(particle(pid, (-1.0 + ix, -1.0 + iy, ztop), role="moving", move=(0.0, 0.0, -V0)))
+            pid += 1
+    cl_particles = free + bottom + top
+    desc = ("50 free spheres (jittered simple-cubic lattice, spacing 1.0 in x,y and 0.97 in z, jitter +-0.04, "
+            "overlaps up to ~0.1 including across the periodic x/y boundary) in a periodic 3x3 column; "
+            "bottom: 3x3 frozen wall layer at z = 0, top: 3x3 wall layer moving down at V0 = 0.02 "
+            "(fix move linear); random velocities (+-0.05) and spins (+-0.1), gravity 0.01 (-z)")
+    box_lo, box_hi = [-0.5 * L, -0.5 * L, -1.0], [0.5 * L, 0.5 * L, 9.0]
+    out.append(base("cluster", desc, 400, box_lo, box_hi, [True, True, False], both, cl_particles,
+                    gravity=[0.0, 0.0, -0.01], seed=seed))
+
+    lmp_f0 = dict(LMP)
+    lmp_f0.update({"kR": 4.0, "muR": 1.0, "F0": 0.005,
+                   "table": {"keyword": "RSQ", "N": 2001, "rlo": 0.5, "rhi": 1.0, "cutoff": 1.0,
+                             "tablength": 2001, "style": "linear"}})
+    out.append(base("cluster_F0", desc + "; LAMMPS only: constant attraction F0 = 0.005 while overlapping "
+                    "(pair_style hybrid/overlay granular table) and the seed's rolling law (sds kR = 4 k_t, "
+                    "muR = 2 mu_r = 1.0)", 400, box_lo, box_hi, [True, True, False], ["lammps"],
+                    cl_particles, lmp=lmp_f0, gravity=[0.0, 0.0, -0.01], seed=seed))
+
+    lmp_p = dict(lmp_f0)
+    out.append(base("pair_F0", "two spheres overlapping by 0.001, at rest, counter-spinning about z "
+                    "(w1z = +0.05, w2z = -0.05, zero total angular momentum), with the constant attraction "
+                    "F0 = 0.005 (table) and the seed's rolling law: pulled in, they settle at "
+                    "delta = F0/k_n = 0.005 under the normal damping", 1000, lo, hi, per, ["lammps"],
+                    [particle(1, (-0.4995, 0.0, 0.0), w=(0.0, 0.0, 0.05)),
+                     particle(2, (0.4995, 0.0, 0.0), w=(0.0, 0.0, -0.05))], lmp=lmp_p))
+    return out
+
+
+def dumps(s):
+    """JSON text: one key per line at the top level, small objects inline, one particle per line."""
+    out = ["{"]
+    keys = list(s.keys())
+    for n, k in enumerate(keys):
+        sep = "," if n + 1 < len(keys) else ""
+        if k == "particles":
+            out.append(' "particles": [')
+            for m, p in enumerate(s[k]):
+                out.append("  " + json.dumps(p) + ("," if m + 1 < len(s[k]) else ""))
+            out.append(" ]" + sep)
+        elif isinstance(s[k], dict) and k == "contact":
+            out.append(' "contact": {')
+            ck = list(s[k].keys())
+            for m, e in enumerate(ck):
+                out.append("  %s: %s%s" % (json.dumps(e), json.dumps(s[k][e]), "," if m + 1 < len(ck) else ""))
+            out.append(" }" + sep)
+        else:
+            out.append(" %s: %s%s" % (json.dumps(k), json.dumps(s[k]), sep))
+    out.append("}")
+    text = "\n".join(out) + "\n"
+    assert json.loads(text) == s
+    return text
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
+    a = ap.parse_args()
+    for s in scenes():
+        path = os.path.join(a.out, s["name"] + ".json")
+        with open(path, "w") as f:
+            f.write(dumps(s))
+        print("wrote", path, len(s["particles"]), "particles")
+
+
+if __name__ == "__main__":
+    main()
