@@ -125,7 +125,8 @@ def spring_cmds(s):
     L = ["group sp_a id %d" % a, "group sp_b id %d" % b]
     for ax, q in zip("xyz", "xyz"):
         L.append("variable fa%s equal %s*(%s[%d]-%s[%d])" % (ax, K, q, b, q, a))
-        L.append("variable fb%s equal -v_fa%s" % (ax, ax))
+        # not "-v_fa": a v_ reference to an equal-style variable goes through its "%.15g" text form
+        L.append("variable fb%s equal %s*(%s[%d]-%s[%d])" % (ax, K, q, a, q, b))
     L.append("fix spa sp_a addforce v_fax v_fay v_faz")
     L.append("fix spb sp_b addforce v_fbx v_fby v_fbz")
     return L
