@@ -110,8 +110,9 @@ def scenes():
                      particle(2, (0.6, 0.25, 0.0), v=(-0.1, 0.0, 0.0))]))
 
     out.append(base("sliding", "pair in contact (overlap 0.02) held by the central spring F_1 = K (x_2 - x_1); "
-                    "relative tangential velocity 0.3 along y: Coulomb cap reached, sustained sliding until "
-                    "friction spins the spheres up (validate_b)", 1500, lo, hi, per, both,
+                    "relative tangential velocity 0.3 along y: the contact slides at the Coulomb cap for ~38 steps, "
+                    "then the orbiting pair flies apart (the spring is too weak for the centripetal force) and "
+                    "the spring brings it back into a second contact near step 700 (validate_b)", 1500, lo, hi, per, both,
                     [particle(1, (-0.49, 0.0, 0.0), v=(0.0, -0.15, 0.0)),
                      particle(2, (0.49, 0.0, 0.0), v=(0.0, 0.15, 0.0))], spring=spring_K()))
 
@@ -201,10 +202,12 @@ def scenes():
                     cl_particles, lmp=lmp_f0, gravity=[0.0, 0.0, -0.01], seed=seed))
 
     lmp_p = dict(lmp_f0)
-    out.append(base("pair_F0", "two spheres overlapping by 0.001, at rest, counter-spinning about z "
-                    "(w1z = +0.05, w2z = -0.05, zero total angular momentum), with the constant attraction "
-                    "F0 = 0.005 (table) and the seed's rolling law: pulled in, they settle at "
-                    "delta = F0/k_n = 0.005 under the normal damping", 1000, lo, hi, per, ["lammps"],
+    lmp_p["damp"] = 0.75          # the seed's gamma_n, so that the pair settles within the run
+    out.append(base("pair_F0", "two spheres overlapping by 0.001, at rest, counter-rotating about z "
+                    "(w1z = +0.05, w2z = -0.05: rolling without slip, zero total angular momentum), with the "
+                    "constant attraction F0 = 0.005 (table), gamma_n = 0.75 and the seed's rolling law: pulled "
+                    "in, they settle at delta = F0/k_n = 0.005 (the undamped rolling spring keeps the spins "
+                    "oscillating)", 2000, lo, hi, per, ["lammps"],
                     [particle(1, (-0.4995, 0.0, 0.0), w=(0.0, 0.0, 0.05)),
                      particle(2, (0.4995, 0.0, 0.0), w=(0.0, 0.0, -0.05))], lmp=lmp_p))
     return out
