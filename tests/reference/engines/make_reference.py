@@ -445,6 +445,7 @@ def main():
         sys.exit(SKIP)
     if a.verify:
         bad = 0
+        nbad_jobs = 0
         tmp = tempfile.mkdtemp(prefix="gelmech_verify_")
         try:
             for s, e in jobs:
@@ -452,6 +453,7 @@ def main():
                 with open(os.path.join(HERE, base + ".meta.json")) as f:
                     ref = json.load(f)
                 new = produce(s, e, tmp, repeat=a.repeat)
+                before = bad
                 for key in ("sha256", "input_sha256"):
                     if new[key] != ref[key]:
                         print("MISMATCH %s: %s %s != committed %s" % (base, key, new[key], ref[key]))
@@ -464,9 +466,10 @@ def main():
                     if hashlib.sha256(f.read()).hexdigest() != ref["sha256"]:
                         print("MISMATCH %s: committed .f64 does not match its meta sha256" % base)
                         bad += 1
+                nbad_jobs += bad > before
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
-        print("%d passed, %d failed" % (len(jobs) - min(bad, len(jobs)), min(bad, len(jobs))))
+        print("%d passed, %d failed" % (len(jobs) - nbad_jobs, nbad_jobs))
         sys.exit(1 if bad else 0)
     for s, e in jobs:
         produce(s, e, a.out, keep=a.keep_dumps, repeat=a.repeat)
