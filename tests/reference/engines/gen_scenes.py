@@ -129,13 +129,14 @@ def scenes():
         for ix in range(4):
             walls.append(particle(pid, (-1.5 + ix, -1.5 + iy, 0.0), role="frozen"))
             pid += 1
-    free = [particle(1, (-1.0, -1.0, 0.74), v=(0.1, 0.05, 0.0), w=(0.0, 0.0, 0.2)),
-            particle(2, (1.0, 0.0, 0.74), v=(-0.05, 0.08, 0.0), w=(0.3, -0.1, 0.0))]
-    out.append(base("wall_layer", "two free spheres under gravity (g = 0.05, -z) dropped just above the "
-                    "hollows of a 4x4 square layer of frozen wall spheres (spacing 1.0, z = 0); initial "
-                    "tangential velocity and spin: they slide, roll and rattle over the layer",
+    free = [particle(1, (-1.0, -1.0, 0.74), v=(0.3, 0.1, 0.0), w=(0.0, 0.0, 0.2)),
+            particle(2, (1.0, 0.0, 0.74), v=(-0.25, 0.15, 0.0), w=(0.3, -0.1, 0.0))]
+    out.append(base("wall_layer", "two free spheres under gravity (g = 0.1, -z) dropped just above two "
+                    "hollows of a 4x4 square layer of frozen wall spheres (spacing 1.0, z = 0), launched along the "
+                    "layer (|v| ~ 0.3) with spin: they slide and roll in contact with the layer (sphere 1 crosses into the "
+                    "next hollow)",
                     400, [-4.0, -4.0, -2.0], [4.0, 4.0, 4.0], [False, False, False], both, free + walls,
-                    gravity=[0.0, 0.0, -0.05]))
+                    gravity=[0.0, 0.0, -0.1]))
 
     # 6. cluster: 50 free particles in a periodic 3x3 column between a frozen bottom layer and a top layer
     #    moving down at V0; jittered lattice with small overlaps (also across the periodic boundary)
