@@ -35,7 +35,8 @@ struct settings {
   Real dt = 0;                       ///< time step [t]; must not exceed max_dt_fraction x the critical step
   Real skin = Real(0.1);             ///< neighbour skin [D]; lists are rebuilt when a particle moved > skin/2
   std::array<Real, 3> gravity{};     ///< acceleration on free particles [D/t^2]
-  int sort_every = 20;               ///< spatially sort the particle arrays every this many rebuilds (0: never)
+  int sort_every = 0;                ///< spatially sort the particle arrays every this many rebuilds (0: never).
+                                     ///< Sorting reorders state(): look particles up with index_of(id).
   Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
 };
 

@@ -1,0 +1,231 @@
+// dem: the kernel's machinery: neighbour list against brute force, contacts through the periodic boundary,
+// history carried across rebuilds, walls, the time-step guard, the thermostat's equipartition, and bitwise
+// identical trajectories on 1 and 2 threads.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include "dem/scenes.hpp"
+
+using namespace gelmech;
+using gelmech_test::periodic_box;
+using gelmech_test::random_gas;
+
+namespace {
+using seed_l = contact::seed_law<double>;
+const seed_l::params seed_params{{1.0}, {0.005}, {0.5, 0.0}, {1.0, 0.5}, {0.5}};
+
+dem::settings<double> default_settings(double dt = 0.02, double skin = 0.2) {
+  dem::settings<double> s;
+  s.dt = dt;
+  s.skin = skin;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("dem::neighbor_list: same pairs as brute force N^2 with periodic x-y") {
+  const double L = 7.0, H = 9.0;
+  auto ps = random_gas<double>(150, L, H, 11);
+  // squeeze some pairs into contact and across the boundary
+  ps.x[0] = 0.05;
+  ps.x[3] = L - 0.3;
+  ps.x[1] = ps.x[4];
+  ps.x[2] = ps.x[5];
+  const double skin = 0.35;
+  dem::system<seed_l> sys(ps, periodic_box(L, H), seed_params, default_settings(0.02, skin));
+  const auto& p = sys.state();
+  const auto& nl = sys.neighbors();
+  std::set<std::pair<std::int64_t, std::int64_t>> listed;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (auto e = nl.offsets[i]; e < nl.offsets[i + 1]; ++e) {
+      const auto key = std::make_pair(p.id[i], p.id[nl.partner[e]]);
+      CHECK(key.first < key.second);  // oriented by id
+      CHECK(listed.insert(key).second);  // each pair once
+    }
+  std::set<std::pair<std::int64_t, std::int64_t>> brute;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (p.id[i] >= p.id[j]) continue;
+      if (p.mode[i] != dem::motion::free && p.mode[j] != dem::motion::free) continue;
+      double r2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        double dx = p.x[3 * i + d] - p.x[3 * j + d];
+        if (d < 2) dx -= L * std::round(dx / L);
+        r2 += dx * dx;
+      }
+      const double rc = p.radius[i] + p.radius[j] + skin;
+      if (r2 < rc * rc) brute.insert({p.id[i], p.id[j]});
+    }
+  CHECK(listed == brute);
+  CHECK(brute.count({1, 2}) == 1);  // the pair across the boundary
+  // transpose: every entry appears once, under its partner
+  std::size_t n_t = 0;
+  for (std::size_t j = 0; j < p.size(); ++j)
+    for (auto k = nl.t_offsets[j]; k < nl.t_offsets[j + 1]; ++k) {
+      CHECK(nl.partner[nl.t_entry[k]] == j);
+      ++n_t;
+    }
+  CHECK(n_t == nl.entries());
+}
+
+TEST_CASE("dem::system: a contact through the periodic boundary equals the same contact inside the box") {
+  auto make = [](double x1, double x2) {
+    dem::particles<double> ps;
+    ps.add(1, {x1, 2.0, 2.0}, 0.5, 1.0, dem::motion::free, 0, {-0.05, 0.02, 0}, {0, 0, 0.1});
+    ps.add(2, {x2, 2.3, 2.0}, 0.5, 1.0, dem::motion::free, 0, {0.05, 0, 0.01});
+    return ps;
+  };
+  const double L = 6.0;
+  dem::box<double> b{{0, 0, 0}, {L, L, 4}, {true, true, false}};
+  dem::system<seed_l> across(make(0.2, L - 0.75), b, seed_params, default_settings());
+  dem::system<seed_l> inside(make(3.2, 3.0 - 0.75), b, seed_params, default_settings());
+  for (int k = 0; k < 40; ++k) {  // still in contact (a collision lasts ~110 steps)
+    across.step();
+    inside.step();
+  }
+  const auto& a = across.state();
+  const auto& c = inside.state();
+  CHECK(across.contact_numbers() == std::vector<int>{1, 1});
+  for (std::int64_t id : {1, 2}) {
+    const auto ia = across.index_of(id), ic = inside.index_of(id);
+    for (int k = 0; k < 3; ++k) {
+      CHECK(a.f[3 * ia + k] == doctest::Approx(c.f[3 * ic + k]).epsilon(1e-9).scale(1e-6));
+      CHECK(a.torque[3 * ia + k] == doctest::Approx(c.torque[3 * ic + k]).epsilon(1e-9).scale(1e-6));
+      CHECK(a.v[3 * ia + k] == doctest::Approx(c.v[3 * ic + k]).epsilon(1e-9));
+    }
+    // positions differ by the 3.0 shift along x (modulo L)
+    const double d = c.unwrapped(ic, 0, b) - a.unwrapped(ia, 0, b) - 3.0;
+    CHECK(std::abs(d - L * std::round(d / L)) < 1e-12);
+  }
+  CHECK(std::abs(a.f[3 * across.index_of(1)]) > 1e-4);  // they did touch
+}
+
+TEST_CASE("dem::system: contact history survives neighbour rebuilds and spatial sorting") {
+  // Same scene, skin 0.05 (many rebuilds, sorted every rebuild) vs skin 1.2 (few rebuilds, never sorted):
+  // the contacts and their histories are the same, only the summation order of forces differs.
+  const double L = 8.0, H = 8.0;
+  auto ps = random_gas<double>(120, L, H, 5, 0.6);
+  auto small = default_settings(0.02, 0.05);
+  small.sort_every = 1;
+  auto large = default_settings(0.02, 1.2);
+  dem::system<seed_l> a(ps, periodic_box(L, H), seed_params, small);
+  dem::system<seed_l> b(ps, periodic_box(L, H), seed_params, large);
+  a.run(1000);
+  b.run(1000);
+  CHECK(a.rebuilds() > 5 * b.rebuilds());
+  double maxdx = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const auto ia = a.index_of(ps.id[i]), ib = b.index_of(ps.id[i]);
+    for (int k = 0; k < 3; ++k)
+      maxdx = std::max(maxdx, std::abs(a.state().unwrapped(ia, k, a.domain()) - b.state().unwrapped(ib, k, b.domain())));
+  }
+  CHECK(maxdx < 1e-9);  // rounding-level differences amplified by ~1000 steps of collisions
+  int contacts = 0;
+  for (int z : a.contact_numbers()) contacts += z;
+  CHECK(contacts > 20);
+}
+
+TEST_CASE("dem::system: frozen and prescribed wall particles; wall forces balance the network's") {
+  const double L = 6.0, H = 6.0;
+  auto ps = random_gas<double>(60, L, H, 3, 0.3);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.group[i] == 2) {
+      ps.mode[i] = dem::motion::prescribed;
+      ps.v[3 * i + 2] = -0.01;  // the top wall closes at V0 = 0.01
+    }
+  dem::system<seed_l> sys(ps, periodic_box(L, H + 1), seed_params, default_settings());
+  const auto z0_top = sys.state().x[3 * sys.index_of(ps.id.back())];
+  sys.run(500);
+  const auto& p = sys.state();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.group[i] == 1) CHECK(p.x[3 * i + 2] == 0.0);
+    if (p.group[i] == 2) CHECK(p.x[3 * i + 2] == doctest::Approx(H - 500 * 0.02 * 0.01).epsilon(1e-13));
+  }
+  (void)z0_top;
+  // no gravity, no thermostat: the forces on all particles sum to zero (Newton's third law)
+  const auto fn = sys.group_force(0), fb = sys.group_force(1), ft = sys.group_force(2);
+  for (int k = 0; k < 3; ++k) CHECK(std::abs(fn[k] + fb[k] + ft[k]) < 1e-14);
+}
+
+TEST_CASE("dem::system: an unsafe time step fails with a clear error") {
+  const auto ps = random_gas<double>(10, 6.0, 6.0, 1);
+  try {
+    dem::system<seed_l> sys(ps, periodic_box(6.0, 6.0), seed_params, default_settings(0.5));
+    FAIL("no exception");
+  } catch (const gelmech::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK(m.find("gelmech::dem::system: dt = 0.5 exceeds the safe limit") == 0);
+    CHECK(m.find("tangential mode") != std::string::npos);
+  }
+  CHECK_THROWS_WITH_AS(dem::system<seed_l>(ps, periodic_box(6.0, 6.0), seed_params, default_settings(-0.1)),
+                       "gelmech::dem::system: dt = -0.1 must be finite and > 0", gelmech::invalid_argument);
+  auto dup = ps;
+  dup.id[3] = dup.id[4];
+  CHECK_THROWS_AS(dem::system<seed_l>(dup, periodic_box(6.0, 6.0), seed_params, default_settings()),
+                  gelmech::invalid_argument);
+  CHECK_THROWS_AS(dem::system<seed_l>(ps, periodic_box(1.5, 6.0), seed_params, default_settings()),
+                  gelmech::invalid_argument);  // box shorter than two cutoffs
+}
+
+TEST_CASE("dem::langevin: equipartition of translation and rotation, uniform and Gaussian noise") {
+  for (auto noise : {dem::noise_kind::uniform, dem::noise_kind::gaussian}) {
+    dem::particles<double> ps;
+    for (int i = 0; i < 200; ++i) ps.add(i, {3.0 * (i % 10), 3.0 * ((i / 10) % 10), 3.0 * (i / 100)}, 0.5, 1.0);
+    using L = contact::law<contact::normal::hooke<double>>;
+    const double kT = 1e-4;
+    dem::langevin<double> th({kT, 5.0, true, 99, noise});
+    dem::box<double> b{{0, 0, -5}, {30, 30, 10}, {true, true, false}};
+    dem::system<L, dem::langevin<double>> sys(ps, b, {{1.0}}, default_settings(0.02, 0.2), th);
+    sys.run(2000);  // 8 damping times
+    double ek = 0, er = 0;
+    const int samples = 200;
+    for (int k = 0; k < samples; ++k) {
+      sys.run(25);  // one damping time between samples: nearly independent
+      const auto e = sys.energies();
+      ek += e.kinetic;
+      er += e.rotational;
+    }
+    ek /= samples * 200.0;
+    er /= samples * 200.0;
+    // 200 particles x 200 samples x 3 dof = 1.2e5 nearly independent squares: relative sd of the mean ~
+    // sqrt(2/1.2e5) = 0.4 %; Verlet's O(dt/tau) bias is 0.2 %. 2 % covers both with margin.
+    CHECK(ek == doctest::Approx(1.5 * kT).epsilon(0.02));
+    CHECK(er == doctest::Approx(1.5 * kT).epsilon(0.02));
+  }
+}
+
+TEST_CASE("dem::system: bitwise identical trajectories on 1 and 2 threads (Brownian gel)") {
+#if defined(_OPENMP)
+  const double L = 10.0, H = 10.0;
+  auto ps = random_gas<double>(300, L, H, 8, 0.05);
+  using S = dem::system<seed_l, dem::langevin<double>>;
+  const dem::langevin<double> th({(0.6 * 0.01) * (0.6 * 0.01), 100.0, true, 4711});
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    auto st = default_settings(0.05, 0.2);
+    st.sort_every = 3;
+    S sys(ps, periodic_box(L, H), seed_params, st, th);
+    sys.run(1500);
+    return sys.state();
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(2);
+  CHECK(one.id == two.id);
+  CHECK(one.x == two.x);
+  CHECK(one.v == two.v);
+  CHECK(one.omega == two.omega);
+  CHECK(one.f == two.f);
+  CHECK(one.torque == two.torque);
+#else
+  WARN_MESSAGE(false, "built without OpenMP: the thread-count test checks nothing");
+#endif
+}
