@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs gelmech's Debian 12 build and test dependencies that are missing (sourced by run.sh and test.sh).
 # GELMECH_EXTRA_PACKAGES adds more (CI uses it for the reference engines liggghts and lammps).
-gelmech_packages="g++ cmake make pkg-config libeigen3-dev libgsl-dev libboost-dev libboost-math-dev doctest-dev
+gelmech_packages="g++ cmake make pkg-config python3 libeigen3-dev libgsl-dev libboost-dev libboost-math-dev doctest-dev
   libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev ${GELMECH_EXTRA_PACKAGES:-}"
 
 gelmech_install_deps() {

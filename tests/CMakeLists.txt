@@ -47,7 +47,7 @@ function(gelmech_add_test name)
                              -fno-sanitize-recover=all)
       target_link_options(${exe} PRIVATE -fsanitize=${GELMECH_SANITIZE})
     endif()
-    set(props TIMEOUT ${T_TIMEOUT})
+    set(props TIMEOUT ${T_TIMEOUT})  # OpenMP settings for parallel ctest: see doctest_main.cpp
     if(T_LABELS)
       list(APPEND props LABELS "${T_LABELS}")
     endif()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gelmech/contact/cohesion/constant.hpp"
+#include "gelmech/contact/cohesion/lammps_table.hpp"
 #include "gelmech/contact/cohesion/none.hpp"
 #include "gelmech/contact/convention.hpp"
 #include "gelmech/contact/damping/none.hpp"
@@ -33,9 +34,9 @@ using liggghts_law = law<normal::hooke<Real>, cohesion::none<Real>, damping::vis
                          rolling::epsd2<Real, liggghts_convention>>;
 
 /// LAMMPS `pair granular hooke ... damping mass_velocity tangential linear_history rolling sds`, plus the constant
-/// attraction F0 that `hybrid/overlay ... table` adds (not part of the friction cap).
+/// attraction F0 that `hybrid/overlay ... table` adds (not part of the friction cap), tabulated as LAMMPS does.
 template <class Real>
-using lammps_law = law<normal::hooke<Real>, cohesion::constant<Real>, damping::viscous<Real>,
+using lammps_law = law<normal::hooke<Real>, cohesion::lammps_table<Real>, damping::viscous<Real>,
                        tangential::cundall_strack<Real, lammps_convention>, rolling::sds<Real, lammps_convention>>;
 
 }  // namespace gelmech::contact

@@ -20,6 +20,7 @@ pair_state<Real> equal_pair(Real delta, const vec3<Real>& v_rel = vec3<Real>::Ze
   pair_state<Real> s;
   s.n = vec3<Real>(1, 0, 0);
   s.r = Real(1) - delta;
+  s.rsq = s.r * s.r;
   s.delta = delta;
   s.radius_i = s.radius_j = Real(0.5);
   s.m_eff = Real(0.5);

@@ -28,6 +28,12 @@ struct seed_convention {
   static constexpr bool damping_in_trial_force = true;   ///< tangential damping enters the capped force
   static constexpr bool contact_radius_velocity = true;  ///< v_t uses R - delta/2 (else full radius R)
   static constexpr int rolling_lever_per_reff = 2;       ///< epsd2 lever = 2 R_eff (= D/2 for equal spheres)
+  // Engine quirks, all off: see liggghts_convention / lammps_convention.
+  static constexpr bool frame_update_threshold = false;
+  static constexpr bool empty_history_capped_gives_zero = false;
+  static constexpr bool cap_rewrite_at_setup = false;
+  static constexpr bool rolling_increment_at_setup = false;
+  static constexpr bool two_sided_periodic_pairs = false;
   static constexpr const char* name = "seed";
 };
 
@@ -39,6 +45,14 @@ struct liggghts_convention {
   static constexpr bool damping_in_trial_force = false;  ///< spring-only Coulomb test, no damping while sliding
   static constexpr bool contact_radius_velocity = true;
   static constexpr int rolling_lever_per_reff = 1;       ///< k_r = k_t R_eff^2, cap mu_r R_eff |F_n|
+  static constexpr bool frame_update_threshold = false;
+  static constexpr bool empty_history_capped_gives_zero = false;
+  static constexpr bool cap_rewrite_at_setup = false;
+  /// epsd2 adds one increment k_r w_t dt to the step-0 (setup) torque without storing it (docs/engines.md 4.30).
+  static constexpr bool rolling_increment_at_setup = true;
+  /// A pair through the periodic boundary is two ghost pairs, but LIGGGHTS negates every history value on
+  /// transfer, which is right for its odd histories: one-sided evaluation is equivalent.
+  static constexpr bool two_sided_periodic_pairs = false;
   static constexpr const char* name = "liggghts";
 };
 
@@ -50,6 +64,17 @@ struct lammps_convention {
   static constexpr bool damping_in_trial_force = true;
   static constexpr bool contact_radius_velocity = false;  ///< v_t uses the full radii; torque lever R - delta/2
   static constexpr int rolling_lever_per_reff = 1;
+  /// History is rotated only if |h.n| k > 1e-10 F_crit (docs/engines.md 5.9, 5.13).
+  static constexpr bool frame_update_threshold = true;
+  /// Zero stored history with a trial force above the cap gives no force at all (5.11, 5.14).
+  static constexpr bool empty_history_capped_gives_zero = true;
+  /// The cap rewrite of the history happens also in the setup evaluation of step 0 (5.11).
+  static constexpr bool cap_rewrite_at_setup = true;
+  static constexpr bool rolling_increment_at_setup = false;
+  /// A pair through the periodic boundary is evaluated from both sides with separate histories, and the
+  /// rebuild that makes a direct pair periodic hands the second side the negated history, rolling included
+  /// (LAMMPS' sign bug for `rolling sds`, docs/engines.md 5b). The DEM kernel reproduces this in this mode only.
+  static constexpr bool two_sided_periodic_pairs = true;
   static constexpr const char* name = "lammps";
 };
 

@@ -16,7 +16,8 @@ using vec3 = Eigen::Matrix<Real, 3, 1>;
 template <class Real>
 struct pair_state {
   vec3<Real> n;        ///< unit normal from j to i, (x_i - x_j)/r
-  Real r;              ///< centre distance [D]
+  Real rsq;            ///< squared centre distance, as computed from the coordinates [D^2]
+  Real r;              ///< centre distance sqrt(rsq) [D]
   Real delta;          ///< overlap R_i + R_j - r [D], > 0 in contact
   Real radius_i;       ///< sphere radius of i [D]
   Real radius_j;       ///< sphere radius of j [D]

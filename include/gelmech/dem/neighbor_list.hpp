@@ -85,12 +85,16 @@ class neighbor_list {
  private:
   // Cell grid over the box (periodic axes) or over the particles' extent (bounded axes).
   std::array<int, 3> nc_{};
-  std::array<Real, 3> origin_{}, inv_cell_{};
+  std::array<Real, 3> origin_{}, inv_cell_{}, len_{};
   std::array<std::vector<int>, 3> stencil_;  // unique neighbouring cell offsets per axis
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, count_;
 
   void bin(const particles<Real>& ps, const box<Real>& b, Real cut) {
     const std::size_t n = ps.size();
+    for (std::size_t i = 0; i < 3 * n; ++i)
+      if (!std::isfinite(ps.x[i]))
+        throw runtime_error("gelmech::dem::neighbor_list: particle id " + std::to_string(ps.id[i / 3]) +
+                            " has a non-finite position (the run blew up: is the time step too large?)");
     for (int d = 0; d < 3; ++d) {
       Real lo, len;
       if (b.periodic[d]) {
@@ -110,11 +114,26 @@ class neighbor_list {
         lo = mn;
         len = (mx - mn) + cut;  // a little slack so the top particle lands in the last cell
       }
-      int cells = static_cast<int>(std::floor(len / cut));
-      cells = std::max(1, std::min(cells, 1 << 20));
+      int cells = static_cast<int>(std::min<Real>(std::floor(len / cut), Real(1 << 20)));
+      cells = std::max(1, cells);
       nc_[d] = cells;
       origin_[d] = lo;
-      inv_cell_[d] = Real(cells) / len;
+      len_[d] = len;
+    }
+    // A particle far from the others (a bounded axis with a huge extent) must not make the grid huge: coarsen
+    // the largest axis until there are at most max(8 N, 4096) cells.
+    const std::size_t max_cells = std::max<std::size_t>(8 * n, 4096);
+    auto total = [&] { return static_cast<std::size_t>(nc_[0]) * nc_[1] * nc_[2]; };
+    while (total() > max_cells) {
+      int d = -1;
+      for (int k = 0; k < 3; ++k)
+        if (nc_[k] > 1 && (d < 0 || nc_[k] > nc_[d])) d = k;
+      if (d < 0) break;
+      nc_[d] = (nc_[d] + 1) / 2;
+    }
+    for (int d = 0; d < 3; ++d) {
+      const int cells = nc_[d];
+      inv_cell_[d] = Real(cells) / len_[d];
       stencil_[d].clear();
       if (b.periodic[d]) {
         if (cells >= 3) stencil_[d] = {-1, 0, 1};

@@ -54,6 +54,8 @@ class system {
   using Real = real;
   using vec3 = contact::vec3<Real>;
   static constexpr std::size_t history_size = Law::history_size;
+  /// LAMMPS mode: pairs through the periodic boundary evaluated from both sides (see lammps_convention).
+  static constexpr bool two_sided = Law::convention::two_sided_periodic_pairs && (Law::history_size > 0);
 
   system(particles<Real> ps, const box<Real>& b, const typename Law::params& law_params, const settings<Real>& s,
          Thermostat thermostat = Thermostat{})
@@ -67,20 +69,29 @@ class system {
     check_ids();
     check_time_step();
     precompute_integration_factors();
+    x0_ = p_.x;
+    step0_.assign(p_.size(), 0);
     rebuild();
-    no_extra_forces none;
-    compute_forces<false>(none);  // step-0 setup: forces from the current state, history untouched
+    setup();
   }
 
   // ---- running --------------------------------------------------------------------------------------------
+
+  /// The forces of the current state without advancing any history (the engines' step-0 setup; the
+  /// constructor calls it). Call it again with the run's `extra` forces before the first step if they matter
+  /// for the first half kick.
+  template <class Extra = no_extra_forces>
+  void setup(Extra&& extra = Extra{}) {
+    compute_forces<false>(extra);
+  }
 
   /// One velocity-Verlet step. `extra(system&)` may add external forces after the contact forces (before the
   /// thermostat and the second half kick), e.g. an applied load.
   template <class Extra = no_extra_forces>
   void step(Extra&& extra = Extra{}) {
+    ++step_;
     initial_integrate();
     if (max_displacement2_ > Real(0.25) * set_.skin * set_.skin) rebuild();
-    ++step_;
     compute_forces<true>(extra);
     final_integrate();
   }
@@ -119,8 +130,13 @@ class system {
   /// Sets the velocity of all prescribed particles of a group (e.g. stop or reverse a wall).
   void set_group_velocity(std::int32_t grp, const std::array<Real, 3>& vel) {
     for (std::size_t i = 0; i < p_.size(); ++i)
-      if (p_.group[i] == grp && p_.mode[i] == motion::prescribed)
-        for (int k = 0; k < 3; ++k) p_.v[3 * i + k] = vel[k];
+      if (p_.group[i] == grp && p_.mode[i] == motion::prescribed) {
+        for (int k = 0; k < 3; ++k) {
+          p_.v[3 * i + k] = vel[k];
+          x0_[3 * i + k] = p_.x[3 * i + k];
+        }
+        step0_[i] = step_;
+      }
   }
 
   /// Forces the neighbour list to be rebuilt now (after moving particles by hand).
@@ -130,11 +146,13 @@ class system {
       sort_spatially();
     std::swap(nl_, old_nl_);  // the previous list (rows by the previous order) is kept for the transfer
     history_.swap(old_history_);
+    history_j_.swap(old_history_j_);
     active_.swap(old_active_);
     nl_.builds = old_nl_.builds;
     nl_.build(p_, box_, set_.skin);
     const std::size_t e = nl_.entries();
     history_.assign(e * history_size, Real(0));
+    if constexpr (two_sided) history_j_.assign(e * history_size, Real(0));
     active_.assign(e, 0);
     jbuf_.assign(e * 6, Real(0));
     transfer_history();
@@ -226,7 +244,11 @@ class system {
   std::vector<Real> old_history_;
   std::vector<std::uint8_t> old_active_;
   std::vector<std::int64_t> old_ids_;  // ids in the order of old_nl_
-  std::vector<Real> dtfm_, dtirot_;  // per-particle half-kick factors dt/(2m), dt/(2 I / R^2 ... ) see below
+  std::vector<Real> dtfm_, dtirot_;  // per-particle half-kick factors, see precompute_integration_factors()
+  std::vector<Real> x0_;             // prescribed particles: position at step0_ (x = x0 + v (step - step0) dt)
+  std::vector<std::uint64_t> step0_;
+  std::vector<Real> history_j_;      // two-sided periodic pairs: the partner side's history (LAMMPS mode)
+  std::vector<Real> old_history_j_;
   std::unordered_map<std::int64_t, std::size_t> index_;
   std::array<std::array<Real, 3>, 27> shift_table_{};
   Real max_displacement2_ = 0;
@@ -291,10 +313,12 @@ class system {
         Real& x = p_.x[3 * i + d];
         if (x < lo || x >= box_.hi[d]) {
           const Real k = std::floor((x - lo) / len);
+          const Real before = x;
           x -= k * len;
           if (x >= box_.hi[d]) x -= len;  // rounding at the upper edge
           if (x < lo) x = lo;
           p_.image[3 * i + d] += static_cast<std::int32_t>(k);
+          if (p_.mode[i] == motion::prescribed) x0_[3 * i + d] -= before - x;
         }
       }
     }
@@ -330,6 +354,8 @@ class system {
     apply1(p_.group);
     apply1(dtfm_);
     apply1(dtirot_);
+    apply3(x0_);
+    apply1(step0_);
     for (std::size_t i = 0; i < n; ++i) index_[p_.id[i]] = i;
   }
 
@@ -358,6 +384,16 @@ class system {
             active_[e] = 1;  // its partner-side buffer is refilled by the next force evaluation
             for (std::size_t h = 0; h < history_size; ++h)
               history_[e * history_size + h] = old_history_[oe * history_size + h];
+            if constexpr (two_sided) {
+              // LAMMPS' newton-off transfer: a pair that becomes periodic hands its partner side the negated
+              // history (all values, the rolling one included: its sign bug); a periodic pair keeps both sides;
+              // a pair that stops being periodic keeps the lower-id side's.
+              const bool was_periodic = old_nl.shift[oe] != no_shift;
+              if (nl_.shift[e] != no_shift)
+                for (std::size_t h = 0; h < history_size; ++h)
+                  history_j_[e * history_size + h] = was_periodic ? old_history_j_[oe * history_size + h]
+                                                                  : -old_history_[oe * history_size + h];
+            }
           }
           break;
         }
@@ -379,6 +415,7 @@ class system {
     const Real r = std::sqrt(rsq);
     const Real rinv = 1 / r;
     s.n = vec3(dx * rinv, dy * rinv, dz * rinv);
+    s.rsq = rsq;
     s.r = r;
     s.delta = radsum - r;
     s.radius_i = p_.radius[i];
@@ -410,7 +447,9 @@ class system {
           p_.omega[3 * i + k] += dtirot * p_.torque[3 * i + k];
         }
       } else if (p_.mode[i] == motion::prescribed) {
-        for (int k = 0; k < 3; ++k) x[k] += dt * v[k];
+        // absolute, as LAMMPS' fix move: no accumulation of rounding over long runs
+        const Real elapsed = Real(step_ - step0_[i]) * dt;
+        for (int k = 0; k < 3; ++k) x[k] = x0_[3 * i + k] + v[k] * elapsed;
       }
       Real d2 = 0;
       for (int k = 0; k < 3; ++k) {
@@ -455,6 +494,10 @@ class system {
           if (active_[e]) {  // contact opened: history and partner-side forces reset
             if constexpr (Update) {
               for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
+              if constexpr (two_sided) {
+                if (nl_.shift[e] != no_shift)
+                  for (std::size_t h = 0; h < history_size; ++h) history_j_[std::size_t(e) * history_size + h] = 0;
+              }
             }
             for (int k = 0; k < 6; ++k) jb[k] = 0;
             active_[e] = 0;
@@ -466,6 +509,24 @@ class system {
         active_[e] = 1;
         fi += out.force;
         ti += out.torque_i;
+        if constexpr (two_sided) {
+          if (nl_.shift[e] != no_shift) {  // the partner evaluates its own copy of the pair
+            Real* hist_j = history_j_.data() + std::size_t(e) * history_size;
+            contact::pair_state<Real> sj;
+            if (geometry(j, i, static_cast<std::uint8_t>(26 - nl_.shift[e]), sj)) {
+              contact::force_torque<Real> oj;
+              Law::template apply<Update>(coeffs_, sj, hist_j, oj);
+              for (int k = 0; k < 3; ++k) {
+                jb[k] = oj.force[k];
+                jb[3 + k] = oj.torque_i[k];
+              }
+            } else {
+              for (std::size_t h = 0; h < history_size; ++h) hist_j[h] = 0;
+              for (int k = 0; k < 6; ++k) jb[k] = 0;
+            }
+            continue;
+          }
+        }
         for (int k = 0; k < 3; ++k) {
           jb[k] = -out.force[k];
           jb[3 + k] = out.torque_j[k];

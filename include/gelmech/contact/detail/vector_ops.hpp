@@ -34,4 +34,17 @@ inline void rotate_into_plane(vec3<Real>& h, const vec3<Real>& n) noexcept {
   if (new2 > Real(0)) h *= std::sqrt(old2 / new2);
 }
 
+/// LAMMPS' frame update: project onto the tangent plane and restore the length, only if |h.n| k > 1e-10 f_crit
+/// (pair_granular.cpp). The projection and rescale are written as LAMMPS does (sqrt of both magnitudes).
+template <class Real>
+inline void lammps_frame_update(vec3<Real>& h, const vec3<Real>& n, Real k, Real f_crit) noexcept {
+  const Real rsht = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
+  if (!(std::abs(rsht) * k > Real(1e-10) * f_crit)) return;
+  const Real shrmag = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  for (int d = 0; d < 3; ++d) h[d] -= rsht * n[d];
+  const Real prjmag = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  const Real scalefac = prjmag > Real(0) ? shrmag / prjmag : Real(0);
+  h *= scalefac;
+}
+
 }  // namespace gelmech::contact::detail

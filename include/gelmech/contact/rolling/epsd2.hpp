@@ -51,10 +51,10 @@ struct epsd2 {
                     force_torque<Real>& out) noexcept {
     const Real l = lever(s);
     vec3<Real> m = Eigen::Map<const vec3<Real>>(history);
-    if constexpr (Update) {
+    if constexpr (Update || Convention::rolling_increment_at_setup) {
       const Real k_r = c.k_t * l * l;
       const vec3<Real> w_roll = detail::tangent_part(vec3<Real>(s.omega_i - s.omega_j), s.n);  // no torsion
-      if constexpr (Convention::rolling_update == history_update::rotate_then_increment) {
+      if constexpr (Update && Convention::rolling_update == history_update::rotate_then_increment) {
         detail::rotate_into_plane(m, s.n);
       }
       m += k_r * s.dt * w_roll;  // LIGGGHTS: accumulated, never rotated with the contact

@@ -39,20 +39,30 @@ struct sds {
                     force_torque<Real>& out) noexcept {
     const Real reff = s.radius_i * s.radius_j / (s.radius_i + s.radius_j);
     const vec3<Real> vr = reff * (s.omega_i - s.omega_j).cross(s.n);
+    const Real f_crit = c.mu_R * cap;
     vec3<Real> xi = Eigen::Map<const vec3<Real>>(history);
     if constexpr (Update) {
-      detail::rotate_into_plane(xi, s.n);
+      if constexpr (Convention::frame_update_threshold) {
+        detail::lammps_frame_update(xi, s.n, c.k_R, f_crit);
+      } else {
+        detail::rotate_into_plane(xi, s.n);
+      }
       xi += vr * s.dt;
     }
     vec3<Real> fr = -c.k_R * xi - c.gamma_R * vr;
-    const Real f_crit = c.mu_R * cap;
     const Real fmag2 = fr.squaredNorm();
+    bool rewritten = false;
     if (fmag2 > f_crit * f_crit) {
-      fr *= f_crit / std::sqrt(fmag2);
-      xi = -(fr + c.gamma_R * vr) / c.k_R;
       out.rolling = true;
+      if (Convention::empty_history_capped_gives_zero && xi.squaredNorm() == Real(0)) {
+        fr.setZero();
+      } else {
+        fr *= f_crit / std::sqrt(fmag2);
+        xi = -(fr + c.gamma_R * vr) / c.k_R;
+        rewritten = true;
+      }
     }
-    if constexpr (Update) {
+    if (Update || (Convention::cap_rewrite_at_setup && rewritten)) {
       Eigen::Map<vec3<Real>> stored(history);
       stored = xi;
     }

@@ -55,20 +55,30 @@ struct cundall_strack {
     vec3<Real> h = Eigen::Map<const vec3<Real>>(history);
     if constexpr (Update) {
       if constexpr (Convention::tangential_update == history_update::rotate_then_increment) {
-        detail::rotate_into_plane(h, s.n);
+        if constexpr (Convention::frame_update_threshold) {
+          detail::lammps_frame_update(h, s.n, c.k_t, f_crit);
+        } else {
+          detail::rotate_into_plane(h, s.n);
+        }
         h += vt * s.dt;
       } else {
         h = detail::tangent_part(vec3<Real>(h + vt * s.dt), s.n);
       }
     }
     vec3<Real> ft;
+    bool rewritten = false;
     if constexpr (Convention::damping_in_trial_force) {
       ft = -c.k_t * h - damp_t * vt;
       const Real fmag2 = ft.squaredNorm();
       if (fmag2 > f_crit * f_crit) {
-        ft *= f_crit / std::sqrt(fmag2);
-        h = -(ft + damp_t * vt) / c.k_t;
         out.sliding = true;
+        if (Convention::empty_history_capped_gives_zero && h.squaredNorm() == Real(0)) {
+          ft.setZero();  // LAMMPS: a zero spring with damping above the cap gives no tangential force
+        } else {
+          ft *= f_crit / std::sqrt(fmag2);
+          h = -(ft + damp_t * vt) / c.k_t;
+          rewritten = true;
+        }
       }
     } else {
       // Spring-only Coulomb test; damping only while sticking (LIGGGHTS 3.8.0).
@@ -78,11 +88,12 @@ struct cundall_strack {
         h *= f_crit / std::sqrt(fmag2);
         ft = -c.k_t * h;
         out.sliding = true;
+        rewritten = true;
       } else {
         ft -= damp_t * vt;
       }
     }
-    if constexpr (Update) {
+    if (Update || (Convention::cap_rewrite_at_setup && rewritten)) {
       Eigen::Map<vec3<Real>> stored(history);
       stored = h;
     }

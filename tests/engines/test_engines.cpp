@@ -1,0 +1,221 @@
+// engines: gelmech's `liggghts` and `lammps` compatibility modes against LIGGGHTS 3.8.0 and LAMMPS 29Sep2021u2 on
+// the reference scenes of tests/reference/engines (docs/engines.md), step by step: x, v, omega, F and torque of
+// every atom at every step. Tolerance: 1e-9 of each quantity's scale (its largest |value| over the run) over the
+// first 400 steps, as the issue asks; the growth beyond 400 steps is reported (MESSAGE) and bounded loosely.
+// The engine data are the stored files, or a live re-run when GELMECH_ENGINE_DATA points at one (engines/live).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gelmech/contact.hpp"
+#include "gelmech/dem.hpp"
+
+using namespace gelmech;
+using json = nlohmann::json;
+
+namespace {
+
+std::string scene_dir() { return std::string(GELMECH_TEST_SOURCE_DIR) + "/reference/engines"; }
+std::string data_dir() {
+  const char* live = std::getenv("GELMECH_ENGINE_DATA");
+  return live && *live ? std::string(live) : scene_dir();
+}
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE_MESSAGE(in.good(), "cannot open " << path);
+  return json::parse(in);
+}
+
+/// frames x atoms x 16 little-endian float64 (tests/reference/engines/README.md).
+std::vector<double> read_f64(const std::string& path, std::size_t count) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE_MESSAGE(in.good(), "cannot open " << path);
+  std::vector<double> v(count);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(count * sizeof(double)));
+  REQUIRE_MESSAGE(static_cast<std::size_t>(in.gcount()) == count * sizeof(double), "short file " << path);
+  return v;
+}
+
+template <class Real>
+std::array<Real, 3> vec(const json& j) {
+  return {j.at(0).get<Real>(), j.at(1).get<Real>(), j.at(2).get<Real>()};
+}
+
+dem::particles<double> particles_of(const json& scene) {
+  dem::particles<double> ps;
+  for (const auto& p : scene.at("particles")) {
+    const std::string role = p.at("role");
+    const dem::motion how =
+        role == "free" ? dem::motion::free : role == "frozen" ? dem::motion::frozen : dem::motion::prescribed;
+    auto v = vec<double>(p.at("v"));
+    if (how == dem::motion::prescribed) v = vec<double>(p.at("move_velocity"));
+    ps.add(p.at("id").get<std::int64_t>(), vec<double>(p.at("x")), 0.5 * p.at("diameter").get<double>(),
+           p.at("mass").get<double>(), how, 0, v, vec<double>(p.at("omega")));
+  }
+  return ps;
+}
+
+dem::box<double> box_of(const json& scene) {
+  const auto& b = scene.at("box");
+  dem::box<double> bx;
+  for (int d = 0; d < 3; ++d) {
+    bx.lo[d] = b.at("lo").at(d);
+    bx.hi[d] = b.at("hi").at(d);
+    bx.periodic[d] = b.at("periodic").at(d);
+  }
+  return bx;
+}
+
+contact::liggghts_law<double>::params liggghts_params(const json& c) {
+  contact::liggghts_law<double>::params p{};
+  p.normal.k_n = c.at("kn");
+  p.damping.gamma_n = c.at("gamman");
+  p.damping.gamma_t = c.at("gammat");
+  p.tangential.k_t = c.at("kt");
+  p.tangential.mu = c.at("mu");
+  p.rolling.mu_r = c.at("mu_r");
+  return p;
+}
+
+contact::lammps_law<double>::params lammps_params(const json& c) {
+  contact::lammps_law<double>::params p{};
+  p.normal.k_n = c.at("kn");
+  p.cohesion.F0 = c.at("F0");
+  if (c.contains("table")) {
+    const auto& t = c.at("table");
+    REQUIRE(t.at("keyword") == "RSQ");
+    REQUIRE(t.at("N").get<int>() == t.at("tablength").get<int>());
+    p.cohesion.r_lo = t.at("rlo");
+    p.cohesion.cutoff = t.at("cutoff");
+    p.cohesion.tablength = t.at("tablength");
+  }
+  const double damp = c.at("damp");
+  p.damping.gamma_n = damp;
+  p.damping.gamma_t = c.at("xgammat").get<double>() * damp;
+  p.tangential.k_t = c.at("kt");
+  p.tangential.mu = c.at("mu");
+  p.rolling.k_R = c.at("kR");
+  p.rolling.gamma_R = c.at("gammaR");
+  p.rolling.mu_R = c.at("muR");
+  return p;
+}
+
+struct deviation {
+  // max |gelmech - engine| / scale for x, v, omega, F, torque, over steps [0, 400] and over the whole run
+  std::array<double, 5> first400{}, whole{};
+  std::array<double, 5> scale{};
+  std::size_t frames = 0;
+};
+
+template <class Law>
+deviation compare(const json& scene, const std::string& engine, const typename Law::params& lp) {
+  const auto ps = particles_of(scene);
+  const std::size_t atoms = ps.size(), frames = scene.at("nsteps").get<std::size_t>() + 1;
+  const auto ref = read_f64(data_dir() + "/" + scene.at("name").get<std::string>() + "." + engine + ".f64",
+                            frames * atoms * 16);
+  dem::settings<double> st;
+  st.dt = scene.at("dt");
+  st.skin = scene.at("skin");
+  if (!scene.at("external").at("gravity").is_null()) st.gravity = vec<double>(scene.at("external").at("gravity"));
+  dem::system<Law> sys(ps, box_of(scene), lp, st);
+  // the central pair spring of the sliding and rolling scenes: F_a = K (x_b - x_a), F_b = K (x_a - x_b)
+  const json& spring = scene.at("external").at("pair_spring");
+  std::size_t ia = 0, ib = 0;
+  double K = 0;
+  if (!spring.is_null()) {
+    K = spring.at("K");
+    ia = sys.index_of(spring.at("ids").at(0));
+    ib = sys.index_of(spring.at("ids").at(1));
+  }
+  auto extra = [&](auto& s) {
+    if (K == 0) return;
+    auto& q = s.state_mut();
+    for (int k = 0; k < 3; ++k) {
+      q.f[3 * ia + k] += K * (q.x[3 * ib + k] - q.x[3 * ia + k]);
+      q.f[3 * ib + k] += K * (q.x[3 * ia + k] - q.x[3 * ib + k]);
+    }
+  };
+  sys.setup(extra);  // step 0 with the external forces, as the engines' setup
+
+  deviation dev;
+  dev.frames = frames;
+  for (std::size_t a = 0; a < atoms; ++a)
+    for (std::size_t fr = 0; fr < frames; ++fr)
+      for (int q = 0; q < 5; ++q)
+        for (int k = 0; k < 3; ++k)
+          dev.scale[q] = std::max(dev.scale[q], std::abs(ref[(fr * atoms + a) * 16 + 1 + 3 * q + k]));
+  std::vector<std::size_t> index(atoms);
+  for (std::size_t a = 0; a < atoms; ++a) index[a] = sys.index_of(static_cast<std::int64_t>(a + 1));
+  for (std::size_t fr = 0; fr < frames; ++fr) {
+    if (fr > 0) sys.step(extra);
+    const auto& p = sys.state();
+    for (std::size_t a = 0; a < atoms; ++a) {
+      const std::size_t i = index[a];
+      const double* r = &ref[(fr * atoms + a) * 16];
+      for (int k = 0; k < 3; ++k) {
+        const double mine[5] = {p.unwrapped(i, k, sys.domain()), p.v[3 * i + k], p.omega[3 * i + k], p.f[3 * i + k],
+                                p.torque[3 * i + k]};
+        for (int q = 0; q < 5; ++q) {
+          const double d = std::abs(mine[q] - r[1 + 3 * q + k]) / dev.scale[q];
+          dev.whole[q] = std::max(dev.whole[q], d);
+          if (fr <= 400) dev.first400[q] = std::max(dev.first400[q], d);
+        }
+      }
+    }
+  }
+  return dev;
+}
+
+std::string report(const std::string& name, const std::string& engine, const deviation& d) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::scientific << name << " vs " << engine << " (" << d.frames - 1 << " steps): max deviation / scale "
+     << "[x v w F T] first 400 steps:";
+  for (double v : d.first400) os << " " << v;
+  os << "; whole run:";
+  for (double v : d.whole) os << " " << v;
+  return os.str();
+}
+
+void check_scene(const std::string& name) {
+  const json scene = read_json(scene_dir() + "/" + name + ".json");
+  for (const auto& e : scene.at("engines")) {
+    const std::string engine = e;
+    deviation d;
+    if (engine == "liggghts") {
+      d = compare<contact::liggghts_law<double>>(scene, engine, liggghts_params(scene.at("contact").at(engine)));
+    } else {
+      d = compare<contact::lammps_law<double>>(scene, engine, lammps_params(scene.at("contact").at(engine)));
+    }
+    MESSAGE(report(name, engine, d));
+    CAPTURE(engine);
+    for (int q = 0; q < 5; ++q) {
+      CAPTURE(q);
+      CHECK(d.first400[q] <= 1e-9);
+      CHECK(d.whole[q] <= 1e-6);  // longer runs: reported, loosely bounded (growth is discussed in the docs)
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("engines::headon: head-on collision") { check_scene("headon"); }
+TEST_CASE("engines::oblique_spin: oblique collision with spin") { check_scene("oblique_spin"); }
+TEST_CASE("engines::sliding: sustained sliding at the Coulomb cap") { check_scene("sliding"); }
+TEST_CASE("engines::rolling_cap: rolling spring reaching its cap") { check_scene("rolling_cap"); }
+TEST_CASE("engines::wall_layer: spheres on a frozen wall layer") { check_scene("wall_layer"); }
+TEST_CASE("engines::cluster: 50 spheres, periodic x-y, frozen and moving wall layers") { check_scene("cluster"); }
+TEST_CASE("engines::cluster_F0: the seed's model (F0 table, k_R = 4 k_t) in LAMMPS") { check_scene("cluster_F0"); }
+TEST_CASE("engines::pair_F0: an attractive pair settles at F0/k_n (LAMMPS table)") { check_scene("pair_F0"); }
