@@ -51,9 +51,11 @@ struct langevin {
     inv_damp_ = 1 / p_.damp;
   }
 
-  /// Adds the thermostat force and torque to free particle i (its id keys the noise).
-  void apply(particles<Real>& ps, std::size_t i) const noexcept {
-    const auto u = detail::uniform8<Real>(p_.seed, step_, static_cast<std::uint64_t>(ps.id[i]), 0);
+  /// Adds the thermostat force and torque to one free particle: id keys the noise; m, I and their square roots
+  /// are the particle's mass and moment of inertia; v, w, f, t point at its 3-vectors.
+  void apply(std::uint64_t id, Real m, Real inertia, Real sqrt_m, Real sqrt_inertia, const Real* v, const Real* w,
+             Real* f, Real* t) const noexcept {
+    const auto u = detail::uniform8<Real>(p_.seed, step_, id, 0);
     Real xi[6];
     if (p_.noise == noise_kind::uniform) {
       for (int k = 0; k < 6; ++k) xi[k] = u[k] - Real(0.5);
@@ -65,15 +67,19 @@ struct langevin {
         xi[2 * k + 1] = r * std::sin(two_pi * u[2 * k + 1]);
       }
     }
-    const Real m = ps.mass[i];
-    const Real gf = amp_ * std::sqrt(m);
-    for (int k = 0; k < 3; ++k) ps.f[3 * i + k] += -m * inv_damp_ * ps.v[3 * i + k] + gf * xi[k];
+    const Real gf = amp_ * sqrt_m, drag = m * inv_damp_;
+    for (int k = 0; k < 3; ++k) f[k] += gf * xi[k] - drag * v[k];
     if (p_.rotational) {
-      const Real inertia = Real(0.4) * m * ps.radius[i] * ps.radius[i];
-      const Real gt = amp_ * std::sqrt(inertia);
-      for (int k = 0; k < 3; ++k)
-        ps.torque[3 * i + k] += -inertia * inv_damp_ * ps.omega[3 * i + k] + gt * xi[3 + k];
+      const Real gt = amp_ * sqrt_inertia, rdrag = inertia * inv_damp_;
+      for (int k = 0; k < 3; ++k) t[k] += gt * xi[3 + k] - rdrag * w[k];
     }
+  }
+
+  /// Convenience overload for particle i of a particle set (solid sphere, I = 0.4 m R^2).
+  void apply(particles<Real>& ps, std::size_t i) const noexcept {
+    const Real m = ps.mass[i], inertia = Real(0.4) * m * ps.radius[i] * ps.radius[i];
+    apply(static_cast<std::uint64_t>(ps.id[i]), m, inertia, std::sqrt(m), std::sqrt(inertia), &ps.v[3 * i],
+          &ps.omega[3 * i], &ps.f[3 * i], &ps.torque[3 * i]);
   }
 
  private:

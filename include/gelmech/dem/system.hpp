@@ -245,6 +245,7 @@ class system {
   std::vector<std::uint8_t> old_active_;
   std::vector<std::int64_t> old_ids_;  // ids in the order of old_nl_
   std::vector<Real> dtfm_, dtirot_;  // per-particle half-kick factors, see precompute_integration_factors()
+  std::vector<Real> inertia_, sqrt_mass_, sqrt_inertia_;  // thermostat factors (only with a thermostat)
   std::vector<Real> x0_;             // prescribed particles: position at step0_ (x = x0 + v (step - step0) dt)
   std::vector<std::uint64_t> step0_;
   std::vector<Real> history_j_;      // two-sided periodic pairs: the partner side's history (LAMMPS mode)
@@ -298,6 +299,16 @@ class system {
     for (std::size_t i = 0; i < n; ++i) {
       dtfm_[i] = dtf / p_.mass[i];
       dtirot_[i] = dtfrot / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
+    }
+    if constexpr (Thermostat::present) {
+      inertia_.resize(n);
+      sqrt_mass_.resize(n);
+      sqrt_inertia_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        inertia_[i] = Real(0.4) * p_.mass[i] * p_.radius[i] * p_.radius[i];
+        sqrt_mass_[i] = std::sqrt(p_.mass[i]);
+        sqrt_inertia_[i] = std::sqrt(inertia_[i]);
+      }
     }
     for (int c = 0; c < 27; ++c) {
       const int s[3] = {c % 3 - 1, (c / 3) % 3 - 1, c / 9 - 1};
@@ -356,6 +367,11 @@ class system {
     apply1(dtirot_);
     apply3(x0_);
     apply1(step0_);
+    if constexpr (Thermostat::present) {
+      apply1(inertia_);
+      apply1(sqrt_mass_);
+      apply1(sqrt_inertia_);
+    }
     for (std::size_t i = 0; i < n; ++i) index_[p_.id[i]] = i;
   }
 
@@ -401,16 +417,31 @@ class system {
     }
   }
 
+  // Raw pointers to the particle arrays, taken once per kernel: the compiler cannot otherwise prove that stores
+  // to forces do not move the vectors' data pointers, and reloads them for every access.
+  struct view {
+    const Real* x;
+    const Real* v;
+    const Real* w;
+    const Real* rad;
+    const Real* mass;
+  };
+  view make_view() const noexcept { return {p_.x.data(), p_.v.data(), p_.omega.data(), p_.radius.data(), p_.mass.data()}; }
+
   // Contact geometry of entry (i, j, shift); false when the spheres do not overlap.
   bool geometry(std::size_t i, std::size_t j, std::uint8_t shift, contact::pair_state<Real>& s) const noexcept {
-    const Real* xi = &p_.x[3 * i];
-    const Real* xj = &p_.x[3 * j];
+    return geometry(make_view(), i, j, shift, s);
+  }
+  bool geometry(const view& q, std::size_t i, std::size_t j, std::uint8_t shift,
+                contact::pair_state<Real>& s) const noexcept {
+    const Real* xi = q.x + 3 * i;
+    const Real* xj = q.x + 3 * j;
     const auto& sh = shift_table_[shift];
     const Real dx = xi[0] - (xj[0] + sh[0]);
     const Real dy = xi[1] - (xj[1] + sh[1]);
     const Real dz = xi[2] - (xj[2] + sh[2]);
     const Real rsq = dx * dx + dy * dy + dz * dz;
-    const Real radsum = p_.radius[i] + p_.radius[j];
+    const Real radsum = q.rad[i] + q.rad[j];
     if (rsq >= radsum * radsum) return false;
     const Real r = std::sqrt(rsq);
     const Real rinv = 1 / r;
@@ -418,13 +449,15 @@ class system {
     s.rsq = rsq;
     s.r = r;
     s.delta = radsum - r;
-    s.radius_i = p_.radius[i];
-    s.radius_j = p_.radius[j];
-    const Real mi = p_.mass[i], mj = p_.mass[j];
+    s.radius_i = q.rad[i];
+    s.radius_j = q.rad[j];
+    const Real mi = q.mass[i], mj = q.mass[j];
     s.m_eff = mi * mj / (mi + mj);
-    s.v_rel = vec3(p_.v[3 * i] - p_.v[3 * j], p_.v[3 * i + 1] - p_.v[3 * j + 1], p_.v[3 * i + 2] - p_.v[3 * j + 2]);
-    s.omega_i = vec3(p_.omega[3 * i], p_.omega[3 * i + 1], p_.omega[3 * i + 2]);
-    s.omega_j = vec3(p_.omega[3 * j], p_.omega[3 * j + 1], p_.omega[3 * j + 2]);
+    const Real* vi = q.v + 3 * i;
+    const Real* vj = q.v + 3 * j;
+    s.v_rel = vec3(vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]);
+    s.omega_i = vec3(q.w[3 * i], q.w[3 * i + 1], q.w[3 * i + 2]);
+    s.omega_j = vec3(q.w[3 * j], q.w[3 * j + 1], q.w[3 * j + 2]);
     s.dt = set_.dt;
     return true;
   }
@@ -481,39 +514,48 @@ class system {
   template <bool Update, class Extra>
   void compute_forces(Extra& extra) {
     const std::size_t n = p_.size();
+    const view q = make_view();
+    Real* const F = p_.f.data();
+    Real* const T = p_.torque.data();
+    Real* const hist0 = history_.data();
+    Real* const jbuf = jbuf_.data();
+    std::uint8_t* const active = active_.data();
+    const std::uint32_t* const offsets = nl_.offsets.data();
+    const std::uint32_t* const partner = nl_.partner.data();
+    const std::uint8_t* const shift = nl_.shift.data();
     GELMECH_OMP(omp parallel for schedule(static))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       vec3 fi = vec3::Zero(), ti = vec3::Zero();
-      for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e) {
-        const std::size_t j = nl_.partner[e];
+      for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
+        const std::size_t j = partner[e];
         contact::pair_state<Real> s;
-        Real* hist = history_.data() + std::size_t(e) * history_size;
-        Real* jb = &jbuf_[6 * std::size_t(e)];
-        if (!geometry(i, j, nl_.shift[e], s)) {
-          if (active_[e]) {  // contact opened: history and partner-side forces reset
+        Real* hist = hist0 + std::size_t(e) * history_size;
+        Real* jb = jbuf + 6 * std::size_t(e);
+        if (!geometry(q, i, j, shift[e], s)) {
+          if (active[e]) {  // contact opened: history and partner-side forces reset
             if constexpr (Update) {
               for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
               if constexpr (two_sided) {
-                if (nl_.shift[e] != no_shift)
+                if (shift[e] != no_shift)
                   for (std::size_t h = 0; h < history_size; ++h) history_j_[std::size_t(e) * history_size + h] = 0;
               }
             }
             for (int k = 0; k < 6; ++k) jb[k] = 0;
-            active_[e] = 0;
+            active[e] = 0;
           }
           continue;
         }
         contact::force_torque<Real> out;
         Law::template apply<Update>(coeffs_, s, hist, out);
-        active_[e] = 1;
+        active[e] = 1;
         fi += out.force;
         ti += out.torque_i;
         if constexpr (two_sided) {
-          if (nl_.shift[e] != no_shift) {  // the partner evaluates its own copy of the pair
+          if (shift[e] != no_shift) {  // the partner evaluates its own copy of the pair
             Real* hist_j = history_j_.data() + std::size_t(e) * history_size;
             contact::pair_state<Real> sj;
-            if (geometry(j, i, static_cast<std::uint8_t>(26 - nl_.shift[e]), sj)) {
+            if (geometry(q, j, i, static_cast<std::uint8_t>(26 - shift[e]), sj)) {
               contact::force_torque<Real> oj;
               Law::template apply<Update>(coeffs_, sj, hist_j, oj);
               for (int k = 0; k < 3; ++k) {
@@ -533,36 +575,51 @@ class system {
         }
       }
       for (int k = 0; k < 3; ++k) {
-        p_.f[3 * i + k] = fi[k];
-        p_.torque[3 * i + k] = ti[k];
+        F[3 * i + k] = fi[k];
+        T[3 * i + k] = ti[k];
       }
     }
+    // Per particle: the partner-side contributions in transposed-list order, gravity, then (without user forces
+    // in between) the thermostat in the same pass.
     const bool has_gravity = set_.gravity[0] != 0 || set_.gravity[1] != 0 || set_.gravity[2] != 0;
-    if constexpr (Thermostat::present) thermo_.begin_step(set_.dt, step_);
+    const Real g[3] = {set_.gravity[0], set_.gravity[1], set_.gravity[2]};
+    constexpr bool fuse_thermostat = Thermostat::present && Update && std::is_same_v<std::decay_t<Extra>, no_extra_forces>;
+    if constexpr (Thermostat::present && Update) thermo_.begin_step(set_.dt, step_);
+    const std::uint32_t* const t_offsets = nl_.t_offsets.data();
+    const std::uint32_t* const t_entry = nl_.t_entry.data();
+    const motion* const mode = p_.mode.data();
     GELMECH_OMP(omp parallel for schedule(static))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
-      Real* f = &p_.f[3 * i];
-      Real* t = &p_.torque[3 * i];
-      for (std::uint32_t k = nl_.t_offsets[i]; k < nl_.t_offsets[i + 1]; ++k) {
-        const Real* jb = &jbuf_[6 * std::size_t(nl_.t_entry[k])];
+      Real* f = F + 3 * i;
+      Real* t = T + 3 * i;
+      for (std::uint32_t k = t_offsets[i]; k < t_offsets[i + 1]; ++k) {
+        const Real* jb = jbuf + 6 * std::size_t(t_entry[k]);
         for (int d = 0; d < 3; ++d) {
           f[d] += jb[d];
           t[d] += jb[3 + d];
         }
       }
-      if (has_gravity && p_.mode[i] == motion::free)
-        for (int d = 0; d < 3; ++d) f[d] += p_.mass[i] * set_.gravity[d];
+      if (mode[i] == motion::free) {
+        if (has_gravity)
+          for (int d = 0; d < 3; ++d) f[d] += q.mass[i] * g[d];
+        if constexpr (fuse_thermostat) apply_thermostat(i);
+      }
     }
     extra(*this);
-    if constexpr (Thermostat::present) {
-      if constexpr (Update) {
-        GELMECH_OMP(omp parallel for schedule(static))
-        for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
-          const auto i = static_cast<std::size_t>(ii);
-          if (p_.mode[i] == motion::free) thermo_.apply(p_, i);
-        }
+    if constexpr (Thermostat::present && Update && !fuse_thermostat) {
+      GELMECH_OMP(omp parallel for schedule(static))
+      for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        if (mode[i] == motion::free) apply_thermostat(i);
       }
+    }
+  }
+
+  void apply_thermostat(std::size_t i) noexcept {
+    if constexpr (Thermostat::present) {
+      thermo_.apply(static_cast<std::uint64_t>(p_.id[i]), p_.mass[i], inertia_[i], sqrt_mass_[i], sqrt_inertia_[i],
+                    p_.v.data() + 3 * i, p_.omega.data() + 3 * i, p_.f.data() + 3 * i, p_.torque.data() + 3 * i);
     }
   }
 };
