@@ -82,7 +82,7 @@ class system {
   /// for the first half kick.
   template <class Extra = no_extra_forces>
   void setup(Extra&& extra = Extra{}) {
-    compute_forces<false>(extra);
+    compute_forces<false, false>(extra);
   }
 
   /// One velocity-Verlet step. `extra(system&)` may add external forces after the contact forces (before the
@@ -92,8 +92,12 @@ class system {
     ++step_;
     initial_integrate();
     if (max_displacement2_ > Real(0.25) * set_.skin * set_.skin) rebuild();
-    compute_forces<true>(extra);
-    final_integrate();
+    if constexpr (std::is_same_v<std::decay_t<Extra>, no_extra_forces>) {
+      compute_forces<true, true>(extra);  // the second half kick fused into the gather pass
+    } else {
+      compute_forces<true, false>(extra);
+      final_integrate();
+    }
   }
 
   template <class Extra = no_extra_forces>
@@ -511,7 +515,7 @@ class system {
 
   // Contact forces (rows in parallel), then per particle: gather the partner side, gravity, user forces and
   // the thermostat. Update = false is the engines' setup evaluation (history not advanced).
-  template <bool Update, class Extra>
+  template <bool Update, bool FinalKick, class Extra>
   void compute_forces(Extra& extra) {
     const std::size_t n = p_.size();
     const view q = make_view();
@@ -583,7 +587,10 @@ class system {
     // in between) the thermostat in the same pass.
     const bool has_gravity = set_.gravity[0] != 0 || set_.gravity[1] != 0 || set_.gravity[2] != 0;
     const Real g[3] = {set_.gravity[0], set_.gravity[1], set_.gravity[2]};
-    constexpr bool fuse_thermostat = Thermostat::present && Update && std::is_same_v<std::decay_t<Extra>, no_extra_forces>;
+    constexpr bool fuse_thermostat =
+        Thermostat::present && Update && std::is_same_v<std::decay_t<Extra>, no_extra_forces>;
+    static_assert(!FinalKick || std::is_same_v<std::decay_t<Extra>, no_extra_forces>,
+                  "the final kick is fused only when no user forces come after the gather");
     if constexpr (Thermostat::present && Update) thermo_.begin_step(set_.dt, step_);
     const std::uint32_t* const t_offsets = nl_.t_offsets.data();
     const std::uint32_t* const t_entry = nl_.t_entry.data();
@@ -604,6 +611,15 @@ class system {
         if (has_gravity)
           for (int d = 0; d < 3; ++d) f[d] += q.mass[i] * g[d];
         if constexpr (fuse_thermostat) apply_thermostat(i);
+        if constexpr (FinalKick) {
+          Real* v = p_.v.data() + 3 * i;
+          Real* w = p_.omega.data() + 3 * i;
+          const Real dtfm = dtfm_[i], dtirot = dtirot_[i];
+          for (int d = 0; d < 3; ++d) {
+            v[d] += dtfm * f[d];
+            w[d] += dtirot * t[d];
+          }
+        }
       }
     }
     extra(*this);
