@@ -210,15 +210,15 @@ TEST_CASE("dem::system: bitwise identical trajectories on 1 and 2 threads (Brown
   using S = dem::system<seed_l, dem::langevin<double>>;
   const dem::langevin<double> th({(0.6 * 0.01) * (0.6 * 0.01), 100.0, true, 4711});
   auto run = [&](int threads) {
-    omp_set_num_threads(threads);
     auto st = default_settings(0.05, 0.2);
     st.sort_every = 3;
+    st.threads = threads;
+    st.parallel_threshold = 0;  // parallel loops even for this small scene
     S sys(ps, periodic_box(L, H), seed_params, st, th);
     sys.run(1500);
     return sys.state();
   };
   const auto one = run(1), two = run(2);
-  omp_set_num_threads(2);
   CHECK(one.id == two.id);
   CHECK(one.x == two.x);
   CHECK(one.v == two.v);

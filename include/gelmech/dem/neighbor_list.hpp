@@ -38,7 +38,9 @@ class neighbor_list {
 
   /// Builds the list for pairs closer than R_i + R_j + skin. Pairs of two non-free particles are skipped
   /// (wall-wall forces never matter). Positions must already be wrapped into the periodic box.
-  void build(const particles<Real>& ps, const box<Real>& b, Real skin) {
+  void build(const particles<Real>& ps, const box<Real>& b, Real skin, int threads = 1, bool parallel = false) {
+    (void)threads;  // used by the OpenMP clauses only
+    (void)parallel;
     const std::size_t n = ps.size();
     if (n > std::numeric_limits<std::uint32_t>::max() / 2)
       throw invalid_argument("gelmech::dem::neighbor_list: too many particles for 32-bit indices");
@@ -51,7 +53,7 @@ class neighbor_list {
     // Pass 1: count per row; pass 2: fill. Each row is independent: parallel and deterministic.
     std::vector<std::uint32_t>& cnt = count_;
     cnt.assign(n, 0);
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(threads) if (parallel))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       cnt[i] = static_cast<std::uint32_t>(scan_row(ps, b, skin, i, nullptr, nullptr));
@@ -60,7 +62,7 @@ class neighbor_list {
     const std::size_t e = offsets[n];
     partner.resize(e);
     shift.resize(e);
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(threads) if (parallel))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       scan_row(ps, b, skin, i, partner.data() + offsets[i], shift.data() + offsets[i]);

@@ -38,6 +38,8 @@ struct settings {
   int sort_every = 0;                ///< spatially sort the particle arrays every this many rebuilds (0: never).
                                      ///< Sorting reorders state(): look particles up with index_of(id).
   Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
+  int threads = 0;                   ///< OpenMP threads (0: the OpenMP default, e.g. OMP_NUM_THREADS)
+  std::size_t parallel_threshold = 4096;  ///< fewer particles than this run serially (fork/join would dominate)
 };
 
 /// Extra-force hook that does nothing (the default of step()).
@@ -68,6 +70,9 @@ class system {
     for (int k = 0; k < 3; ++k) require_finite(where, "gravity", set_.gravity[k]);
     check_ids();
     check_time_step();
+    if (set_.threads < 0) throw_invalid_argument(where, "threads", set_.threads, "must be >= 0");
+    nt_ = set_.threads > 0 ? set_.threads : detail::max_threads();
+    par_ = p_.size() >= set_.parallel_threshold && nt_ > 1;
     precompute_integration_factors();
     x0_ = p_.x;
     step0_.assign(p_.size(), 0);
@@ -153,7 +158,7 @@ class system {
     history_j_.swap(old_history_j_);
     active_.swap(old_active_);
     nl_.builds = old_nl_.builds;
-    nl_.build(p_, box_, set_.skin);
+    nl_.build(p_, box_, set_.skin, nt_, par_);
     const std::size_t e = nl_.entries();
     history_.assign(e * history_size, Real(0));
     if constexpr (two_sided) history_j_.assign(e * history_size, Real(0));
@@ -257,6 +262,8 @@ class system {
   std::unordered_map<std::int64_t, std::size_t> index_;
   std::array<std::array<Real, 3>, 27> shift_table_{};
   Real max_displacement2_ = 0;
+  int nt_ = 1;        // OpenMP threads of this system
+  bool par_ = false;  // run the loops in parallel
   std::uint64_t step_ = 0;
 
   void check_ids() {
@@ -390,7 +397,7 @@ class system {
     old_index.reserve(old_ids_.size());
     for (std::size_t k = 0; k < old_ids_.size(); ++k) old_index.emplace(old_ids_[k], static_cast<std::uint32_t>(k));
     const std::size_t n = p_.size();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const auto it = old_index.find(p_.id[i]);
@@ -470,7 +477,7 @@ class system {
     const std::size_t n = p_.size();
     const Real dt = set_.dt;
     Real maxd2 = 0;
-    GELMECH_OMP(omp parallel for schedule(static) reduction(max : maxd2))
+    GELMECH_OMP(omp parallel for schedule(static) reduction(max : maxd2) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       Real* x = &p_.x[3 * i];
@@ -500,7 +507,7 @@ class system {
 
   void final_integrate() {
     const std::size_t n = p_.size();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       if (p_.mode[i] != motion::free) continue;
@@ -527,7 +534,7 @@ class system {
     const std::uint32_t* const offsets = nl_.offsets.data();
     const std::uint32_t* const partner = nl_.partner.data();
     const std::uint8_t* const shift = nl_.shift.data();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       vec3 fi = vec3::Zero(), ti = vec3::Zero();
@@ -595,7 +602,7 @@ class system {
     const std::uint32_t* const t_offsets = nl_.t_offsets.data();
     const std::uint32_t* const t_entry = nl_.t_entry.data();
     const motion* const mode = p_.mode.data();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       Real* f = F + 3 * i;
@@ -624,7 +631,7 @@ class system {
     }
     extra(*this);
     if constexpr (Thermostat::present && Update && !fuse_thermostat) {
-      GELMECH_OMP(omp parallel for schedule(static))
+      GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
       for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         if (mode[i] == motion::free) apply_thermostat(i);

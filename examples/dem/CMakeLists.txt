@@ -1,0 +1,12 @@
+# DEM examples: two spheres colliding; a small Brownian gel forming.
+foreach(ex collision brownian_gel)
+  string(REPLACE "_" "-" name ${ex})
+  add_executable(gelmech-${name} ${ex}.cpp)
+  target_link_libraries(gelmech-${name} PRIVATE gelmech::dem CLI11::CLI11)
+endforeach()
+add_test(NAME examples/collision COMMAND gelmech-collision)
+set_tests_properties(examples/collision PROPERTIES PASS_REGULAR_EXPRESSION "restitution" TIMEOUT 60)
+add_test(NAME examples/brownian_gel COMMAND gelmech-brownian-gel --n 300 --steps 4000 --every 1000)
+set_tests_properties(examples/brownian_gel PROPERTIES PASS_REGULAR_EXPRESSION "mean coordination" TIMEOUT 120)
+add_test(NAME examples/bad_argument COMMAND gelmech-collision --gamma-n -1)
+set_tests_properties(examples/bad_argument PROPERTIES WILL_FAIL TRUE TIMEOUT 30)
