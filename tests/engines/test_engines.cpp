@@ -26,7 +26,10 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string scene_dir() { return std::string(GELMECH_TEST_SOURCE_DIR) + "/reference/engines"; }
+std::string scene_dir() {
+  const char* other = std::getenv("GELMECH_ENGINE_SCENES");  // e.g. longer variants for the growth study
+  return other && *other ? std::string(other) : std::string(GELMECH_TEST_SOURCE_DIR) + "/reference/engines";
+}
 std::string data_dir() {
   const char* live = std::getenv("GELMECH_ENGINE_DATA");
   return live && *live ? std::string(live) : scene_dir();
@@ -117,6 +120,7 @@ struct deviation {
   std::array<double, 5> first400{}, whole{};
   std::array<double, 5> scale{};
   std::size_t frames = 0;
+  std::vector<double> per_frame;  // max over quantities of the relative deviation, per frame
 };
 
 template <class Law>
@@ -158,6 +162,7 @@ deviation compare(const json& scene, const std::string& engine, const typename L
           dev.scale[q] = std::max(dev.scale[q], std::abs(ref[(fr * atoms + a) * 16 + 1 + 3 * q + k]));
   std::vector<std::size_t> index(atoms);
   for (std::size_t a = 0; a < atoms; ++a) index[a] = sys.index_of(static_cast<std::int64_t>(a + 1));
+  dev.per_frame.assign(frames, 0.0);
   for (std::size_t fr = 0; fr < frames; ++fr) {
     if (fr > 0) sys.step(extra);
     const auto& p = sys.state();
@@ -170,6 +175,7 @@ deviation compare(const json& scene, const std::string& engine, const typename L
         for (int q = 0; q < 5; ++q) {
           const double d = std::abs(mine[q] - r[1 + 3 * q + k]) / dev.scale[q];
           dev.whole[q] = std::max(dev.whole[q], d);
+          dev.per_frame[fr] = std::max(dev.per_frame[fr], d);
           if (fr <= 400) dev.first400[q] = std::max(dev.first400[q], d);
         }
       }
@@ -186,6 +192,18 @@ std::string report(const std::string& name, const std::string& engine, const dev
   for (double v : d.first400) os << " " << v;
   os << "; whole run:";
   for (double v : d.whole) os << " " << v;
+  if (d.frames > 401) {
+    os << "; growth (max so far at step):";
+    double m = 0;
+    std::size_t next = 100;
+    for (std::size_t fr = 0; fr < d.frames; ++fr) {
+      m = std::max(m, d.per_frame[fr]);
+      if (fr == next || fr + 1 == d.frames) {
+        os << " " << fr << ":" << m;
+        next *= 2;
+      }
+    }
+  }
   return os.str();
 }
 
