@@ -149,6 +149,35 @@ TEST_CASE("dem::invariants: a bonded cluster with the seed's springs conserves e
   CHECK(d40 / d20 == doctest::Approx(4.0).epsilon(0.25));  // second order
 }
 
+TEST_CASE("dem::invariants: velocity Verlet is time reversible for a conservative law") {
+  // Hooke only (no damping, no history): run forward, reverse all velocities, run as long again: the particles
+  // retrace their paths. Velocity Verlet is symmetric, so only rounding (amplified by the collisions) remains.
+  using L = contact::law<contact::normal::hooke<double>>;
+  auto ps = random_gas<double>(60, 6.0, 6.0, 17, 0.3, false);
+  dem::box<double> b{{0, 0, 0}, {6.0, 6.0, 6.0}, {true, true, true}};
+  dem::settings<double> st;
+  st.dt = 0.01;
+  st.skin = 0.2;
+  dem::system<L> sys(ps, b, {{1.0}}, st);
+  long contacts = 0;  // the run must contain collisions for the test to mean anything
+  for (int k = 0; k < 100; ++k) {
+    sys.run(20);
+    for (int c : sys.contact_numbers()) contacts += c;
+  }
+  CHECK(contacts > 50);
+  auto& q = sys.state_mut();
+  for (auto& v : q.v) v = -v;
+  sys.setup();  // forces of the reversed state (positions unchanged)
+  sys.run(2000);
+  double err = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const auto k = sys.index_of(ps.id[i]);
+    for (int d = 0; d < 3; ++d) err = std::max(err, std::abs(sys.state().unwrapped(k, d, b) - ps.x[3 * i + d]));
+  }
+  CHECK(err < 1e-9);  // measured ~1e-13
+  MESSAGE("time reversal: max position error after 2000 + 2000 steps = " << err);
+}
+
 TEST_CASE("dem::invariants: a rotated scene gives the rotated trajectory") {
   using L = contact::seed_law<double>;
   const L::params lp{{1.0}, {0.005}, {0.5, 0.2}, {1.0, 0.5}, {0.5}};
