@@ -2,3 +2,4 @@
 #pragma once
 
 #include "gelmech/core.hpp"
+#include "gelmech/theory.hpp"
