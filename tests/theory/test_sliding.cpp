@@ -1,0 +1,235 @@
+// theory: onset of sliding, Eq. (13)-(15). References: mpmath at 150 digits from the printed Eq. (15) and the
+// plain quadratic formula (reference.txt), Boost.Multiprecision cpp_bin_float_50 in-test, and Eq. (13) itself.
+#include <doctest/doctest.h>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <cmath>
+#include <random>
+
+#include "gelmech/theory/critical_strain.hpp"
+#include "gelmech/theory/sliding_band.hpp"
+#include "support.hpp"
+
+using namespace gelmech::theory;
+using theory_test::message_of;
+using theory_test::parse;
+using theory_test::parse_ref;
+using theory_test::ulps;
+using mp50 = boost::multiprecision::cpp_bin_float_50;
+
+namespace {
+template <class T>
+contact_params<T> contact_from(const theory_test::row& r, std::size_t i0 = 0) {
+  return {parse<T>(r.f[i0]), parse<T>(r.f[i0 + 1]), parse<T>(r.f[i0 + 2]), parse<T>(r.f[i0 + 3]), parse<T>(r.f[i0 + 4])};
+}
+}  // namespace
+
+// Bound: e_c = (2 mu F0 / (k_t L)) (mubar + hypot(mubar, 1)) has 7 roundings (<= 0.5 ulp each) and hypot
+// (<= 1 ulp in glibc), so |error| <= 4.5 ulps; 6 leaves room for the reference's own rounding to long double.
+TEST_CASE_TEMPLATE("theory::critical_strain: Eq. (15) against mpmath at the extremes", T, float, double, long double) {
+  long double worst = 0;
+  for (const auto& r : theory_test::reference_rows<T>("ec")) {
+    const contact_params<T> c = contact_from<T>(r);
+    const T ec = critical_strain(c);
+    const long double err = ulps(ec, parse_ref(r.f[5]));
+    CHECK_MESSAGE(err <= 6, "mubar = " << double(c.mu * c.k_n / c.k_t) << " F0 = " << double(c.F0) << ": " << double(err) << " ulps");
+    worst = std::max(worst, err);
+  }
+  MESSAGE(theory_test::type_name<T>() << ": worst e_c error " << double(worst) << " ulps");
+}
+
+// Independent reference: the printed form 4 mu F0 / (k_t D (sqrt(mubar^2+1) - mubar)) in 50 digits, where its
+// cancellation costs at most log10(4 mubar^2) of the 50 digits, over mubar = 1e-12 ... 1e12 and random F0, levers.
+TEST_CASE_TEMPLATE("theory::critical_strain: matches the printed Eq. (15) evaluated in 50 digits", T, float, double,
+                   long double) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-12, 12), v(-6, 0);
+  for (int i = 0; i < 500; ++i) {
+    const contact_params<T> c{T(1), T(std::pow(10.0, u(rng))), T(0.5), T(std::pow(10.0, v(rng))), T(0.5)};
+    const mp50 mb = mp50(c.mu) * mp50(c.k_n) / mp50(c.k_t);
+    const mp50 ref = 4 * mp50(c.mu) * mp50(c.F0) / (mp50(c.k_t) * 2 * mp50(c.lever) * (sqrt(mb * mb + 1) - mb));
+    CHECK(ulps(critical_strain(c), static_cast<long double>(ref)) <= 6);  // bound as in the test above
+  }
+}
+
+TEST_CASE_TEMPLATE("theory::critical_strain: vanishes with F0 or mu, and scales with F0 / (k_t L)", T, float, double,
+                   long double) {
+  CHECK(critical_strain(contact_params<T>{T(1), T(1), T(0.5), T(0), T(0.5)}) == T(0));
+  CHECK(critical_strain(contact_params<T>{T(1), T(1), T(0), T(0.005), T(0.5)}) == T(0));
+  // e_c is proportional to F0 / (k_t L) at fixed mubar (= mu k_n/k_t): scaling F0 and L by powers of 2 is exact
+  const contact_params<T> c{T(1), T(3), T(0.5), T(0.005), T(0.5)};
+  const contact_params<T> c2{T(1), T(3), T(0.5), T(0.005) * T(8), T(0.5) * T(2)};
+  CHECK(critical_strain(c2) == T(4) * critical_strain(c));
+  // mubar -> 0: e_c -> 2 mu F0 / (k_t L) (1 + mubar + ...)
+  const T kt = T(1e12);
+  const T ec0 = critical_strain(contact_params<T>{T(1), kt, T(0.5), T(0.005), T(0.5)});
+  const long double mubar = 0.5L / (long double)kt;
+  CHECK(ulps(ec0, 2.0L * 0.5L * (long double)T(0.005) / ((long double)kt * 0.5L) * (1 + mubar)) <= 6);
+}
+
+TEST_CASE("theory::critical_strain: invalid input names function, parameter and value") {
+  CHECK(message_of([] { critical_strain(contact_params<double>{1, 1, -0.5, 0.005, 0.5}); }) ==
+        "gelmech::theory::critical_strain: mu = -0.5 must be finite and >= 0");
+  CHECK(message_of([] { critical_strain(contact_params<double>{0, 1, 0.5, 0.005, 0.5}); }) ==
+        "gelmech::theory::critical_strain: k_n = 0 must be finite and > 0");
+  CHECK(message_of([] { critical_strain(contact_params<double>{1, -2, 0.5, 0.005, 0.5}); }) ==
+        "gelmech::theory::critical_strain: k_t = -2 must be finite and > 0");
+  CHECK(message_of([] { critical_strain(contact_params<float>{1, 1, 0.5f, -1e-3f, 0.5f}); }) ==
+        "gelmech::theory::critical_strain: F0 = -0.001 must be finite and >= 0");
+  CHECK(message_of([] { critical_strain(contact_params<double>{}); }) ==
+        "gelmech::theory::critical_strain: k_n = nan must be finite and > 0");
+  CHECK(message_of([] { particle_contact(1.0, 1.0, 0.5, 0.005, -1.0); }) ==
+        "gelmech::theory::particle_contact: D = -1 must be finite and > 0");
+}
+
+// Bounds, with kappa = e_c/(e_o - e_c) (the band's condition number: the double root moves by ~sqrt(kappa) per
+// ulp of e_o, and the rounding of e_c inside the computation is an ulp of the input):
+//   disc: (e_o - e_c)/e_o carries the ~5-ulp error of e_c amplified by kappa, the rest 4 roundings -> 8 + 6 kappa
+//   tan_lo, cot_hi, theta_*, chi_*: sqrt(disc) enters through 1 + sqrt(disc), which halves and damps its error,
+//     plus ~8 roundings and libm's atan/atan2/hypot -> 12 + 4 kappa (kappa applies only near the double root,
+//     where sqrt(disc) ~ kappa^(-1/2) makes this 12 + 4 sqrt(kappa) in practice; we use the looser bound)
+//   width = atan2(sqrt(disc), 2a + mubar): half the disc error plus 4 roundings -> 8 + 4 kappa
+TEST_CASE_TEMPLATE("theory::sliding_band: roots, edges and width of Eq. (14) against mpmath", T, float, double,
+                   long double) {
+  long double worst[8] = {0};
+  for (const auto& r : theory_test::reference_rows<T>("band")) {
+    const contact_params<T> c = contact_from<T>(r);
+    const T e_o = parse<T>(r.f[5]);
+    const long double kappa = parse_ref(r.f[14]);
+    const sliding_band<T> b = sliding_band_at(c, e_o);
+    REQUIRE(b.sliding);
+    const long double edge_tol = 12 + 4 * kappa, width_tol = 8 + 4 * kappa, disc_tol = 8 + 6 * kappa;
+    const long double errs[8] = {ulps(b.roots.tan_lo, parse_ref(r.f[6])), ulps(b.roots.cot_hi, parse_ref(r.f[7])),
+                                 ulps(b.theta_lo, parse_ref(r.f[8])),     ulps(b.theta_hi, parse_ref(r.f[9])),
+                                 ulps(b.chi_lo, parse_ref(r.f[10])),      ulps(b.chi_hi, parse_ref(r.f[11])),
+                                 ulps(b.width, parse_ref(r.f[12])),       ulps(b.roots.discriminant, parse_ref(r.f[13]))};
+    const long double tols[8] = {edge_tol, edge_tol, edge_tol, edge_tol, edge_tol, edge_tol, width_tol, disc_tol};
+    const char* names[8] = {"tan_lo", "cot_hi", "theta_lo", "theta_hi", "chi_lo", "chi_hi", "width", "disc"};
+    for (int k = 0; k < 8; ++k) {
+      CHECK_MESSAGE(errs[k] <= tols[k], names[k] << ": " << double(errs[k]) << " ulps > " << double(tols[k])
+                                                 << " (mubar " << double(b.roots.mubar) << ", e_o/e_c - 1 = "
+                                                 << double(1 / kappa) << ")");
+      worst[k] = std::max(worst[k], errs[k] / tols[k]);
+    }
+  }
+  MESSAGE(theory_test::type_name<T>() << ": worst error/bound tan_lo " << double(worst[0]) << " cot_hi " << double(worst[1])
+          << " theta_lo " << double(worst[2]) << " theta_hi " << double(worst[3]) << " chi_lo " << double(worst[4])
+          << " chi_hi " << double(worst[5]) << " width " << double(worst[6]) << " disc " << double(worst[7]));
+}
+
+// Eq. (13) itself decides: on a grid of angles the contact slides exactly inside the computed band (angles closer
+// to an edge than the edges' own error bound are skipped).
+TEST_CASE_TEMPLATE("theory::sliding_band: the band is where k_t s > mu (k_n delta + F0)", T, float, double,
+                   long double) {
+  const T eps = std::numeric_limits<T>::epsilon();
+  for (T mubar_t : {T(1e-3), T(0.5), T(1), T(30)}) {
+    for (T factor : {T(0.5), T(0.999), T(1.01), T(1.5), T(4), T(1e3)}) {
+      const contact_params<T> c{T(1), T(0.5) / mubar_t, T(0.5), T(0.005), T(0.5)};
+      const T e_o = factor * critical_strain(c);
+      const sliding_band<T> b = sliding_band_at(c, e_o);
+      CHECK(b.sliding == (factor > T(1)));
+      const T margin = b.sliding ? T(1e-3) * b.width + T(1e3) * eps : T(0);
+      for (int i = 0; i <= 400; ++i) {
+        const T theta = T(i) * detail::half_pi<T>() / T(400);
+        if (b.sliding && (std::abs(theta - b.theta_lo) < margin || std::abs(theta - b.theta_hi) < margin)) continue;
+        CHECK_MESSAGE(contact_slides(c, e_o, theta) == b.contains(theta),
+                      "mubar " << double(mubar_t) << " e_o/e_c " << double(factor) << " theta " << double(theta));
+      }
+    }
+  }
+}
+
+TEST_CASE_TEMPLATE("theory::sliding_band: roots satisfy Eq. (14) in 50-digit arithmetic", T, float, double, long double) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-8, 8), f(0.0, 6.0);
+  for (int i = 0; i < 300; ++i) {
+    const contact_params<T> c{T(1), T(std::pow(10.0, u(rng))), T(0.5), T(0.005), T(0.5)};
+    const T e_o = critical_strain(c) * T(1 + std::pow(10.0, f(rng) - 2));
+    const onset_roots<T> r = sliding_onset_roots(c, e_o);
+    REQUIRE(r.real);
+    const mp50 a = mp50(c.mu) * mp50(c.F0) / (mp50(c.k_t) * mp50(c.lever) * mp50(e_o));
+    const mp50 mb = mp50(c.mu) * mp50(c.k_n) / mp50(c.k_t);
+    // a t^2 - t + mubar + a at t = tan_lo, and a - k + (mubar + a) k^2 at k = cot_hi (Eq. 14 divided by t^2),
+    // relative to the size of its terms; the root's own relative error e shows up as about e * t / (size).
+    const mp50 t = mp50(r.tan_lo), k = mp50(r.cot_hi);
+    const mp50 q_lo = (a * t * t - t + mb + a) / (a * t * t + t + mb + a);
+    const mp50 q_hi = (a - k + (mb + a) * k * k) / (a + k + (mb + a) * k * k);
+    const long double kappa = static_cast<long double>(mp50(r.critical_strain) / (mp50(e_o) - mp50(r.critical_strain)));
+    const long double tol = (16 + 8 * kappa) * theory_test::eps_of<T>();  // the root bound above, in residual form
+    CHECK(std::fabs(static_cast<long double>(q_lo)) <= tol);
+    CHECK(std::fabs(static_cast<long double>(q_hi)) <= tol);
+  }
+}
+
+// Identities of the exact roots (derived in docs/theory.md): theta_lo + theta_hi = pi/2 + atan(mubar) and
+// theta_hi - theta_lo = atan2(sqrt(disc), 2a + mubar); the library computes theta_lo, theta_hi and the width by
+// three separate formulas, so these are checks, not restatements. Bound: 3 edge errors, ~36 ulps of pi/2.
+TEST_CASE_TEMPLATE("theory::sliding_band: theta_lo + theta_hi = pi/2 + atan(mubar)", T, float, double, long double) {
+  const T eps = std::numeric_limits<T>::epsilon();
+  for (T mubar_t : {T(1e-9), T(0.1), T(0.5), T(2), T(1e6)}) {
+    for (T factor : {T(1.1), T(2), T(10), T(1e6)}) {
+      const contact_params<T> c{T(1), T(0.5) / mubar_t, T(0.5), T(0.005), T(0.5)};
+      const sliding_band<T> b = sliding_band_at(c, factor * critical_strain(c));
+      const long double mubar = (long double)b.roots.mubar;
+      CHECK(std::fabs(((long double)b.theta_lo + b.theta_hi) - (1.5707963267948966192313216916397514L + std::atan(mubar))) <=
+            36 * eps);
+      CHECK(std::fabs(((long double)b.theta_hi - b.theta_lo) - b.width) <= 36 * eps);
+    }
+  }
+}
+
+TEST_CASE_TEMPLATE("theory::sliding_band: F0 -> 0 gives (atan mubar, pi/2) for any e_o > 0", T, float, double,
+                   long double) {
+  for (T mubar_t : {T(1e-12), T(0.5), T(1e12)}) {
+    const contact_params<T> c{T(1), T(0.5) / mubar_t, T(0.5), T(0), T(0.5)};
+    CHECK(critical_strain(c) == T(0));
+    const sliding_band<T> b = sliding_band_at(c, T(1e-3));
+    REQUIRE(b.sliding);
+    const long double mubar = (long double)b.roots.mubar;
+    CHECK(ulps(b.theta_lo, std::atan(mubar)) <= 4);  // atan of the rounded mubar: 2 roundings + atan
+    CHECK(b.theta_hi == detail::half_pi<T>());
+    CHECK(b.chi_hi == T(0));
+    CHECK(ulps(b.chi_lo, std::atan2(1.0L, mubar)) <= 4);
+  }
+  // mu = 0: everything slides (and the friction force is zero)
+  const sliding_band<T> b0 = sliding_band_at(contact_params<T>{T(1), T(1), T(0), T(0.005), T(0.5)}, T(1e-3));
+  CHECK(b0.sliding);
+  CHECK(b0.theta_lo == T(0));
+  CHECK(b0.theta_hi == detail::half_pi<T>());
+}
+
+TEST_CASE_TEMPLATE("theory::sliding_band: the paper's single angle keeps theta_lo and slides up to pi/2", T, float,
+                   double, long double) {
+  const contact_params<T> c{T(1), T(1), T(0.5), T(0.005), T(0.5)};
+  const T e_o = T(2) * critical_strain(c);
+  const sliding_band<T> exact = sliding_band_at(c, e_o, band_model::exact);
+  const sliding_band<T> paper = sliding_band_at(c, e_o, band_model::paper_single_angle);
+  CHECK(paper.theta_lo == exact.theta_lo);
+  CHECK(paper.theta_hi == detail::half_pi<T>());
+  CHECK(paper.width == paper.chi_lo);
+  const T between = (exact.theta_hi + detail::half_pi<T>()) / T(2);
+  CHECK(paper.contains(between));
+  CHECK_FALSE(exact.contains(between));
+  CHECK_FALSE(contact_slides(c, e_o, between));  // the definition agrees with the exact band, not the paper's
+}
+
+TEST_CASE_TEMPLATE("theory::sliding_band: below e_c and at e_o = 0 nothing slides", T, float, double, long double) {
+  const contact_params<T> c{T(1), T(1), T(0.5), T(0.005), T(0.5)};
+  const sliding_band<T> b = sliding_band_at(c, T(0.9) * critical_strain(c));
+  CHECK_FALSE(b.sliding);
+  CHECK_FALSE(b.roots.real);
+  CHECK(b.roots.discriminant < T(0));
+  CHECK_FALSE(b.contains(T(1)));
+  CHECK_FALSE(sliding_band_at(c, T(0)).sliding);
+  CHECK_FALSE(sliding_band_at(contact_params<T>{T(1), T(1), T(0.5), T(0), T(0.5)}, T(0)).sliding);
+}
+
+TEST_CASE("theory::sliding_band: invalid input names function, parameter and value") {
+  const contact_params<double> c{1, 1, 0.5, 0.005, 0.5};
+  CHECK(message_of([&] { sliding_band_at(c, -1e-3); }) ==
+        "gelmech::theory::sliding_onset_roots: e_o = -0.001 must be finite and >= 0");
+  CHECK(message_of([&] { sliding_band_at(c, std::nan("")); }) ==
+        "gelmech::theory::sliding_onset_roots: e_o = nan must be finite and >= 0");
+  CHECK(message_of([&] { contact_slides(contact_params<double>{1, 1, 0.5, 0.005, 0}, 0.1, 0.2); }) ==
+        "gelmech::theory::contact_slides: lever = 0 must be finite and > 0");
+}
