@@ -82,13 +82,12 @@ TEST_CASE("theory::critical_strain: invalid input names function, parameter and 
         "gelmech::theory::particle_contact: D = -1 must be finite and > 0");
 }
 
-// Bounds, with kappa = e_c/(e_o - e_c) (the band's condition number: the double root moves by ~sqrt(kappa) per
-// ulp of e_o, and the rounding of e_c inside the computation is an ulp of the input):
-//   disc: (e_o - e_c)/e_o carries the ~5-ulp error of e_c amplified by kappa, the rest 4 roundings -> 8 + 6 kappa
-//   tan_lo, cot_hi, theta_*, chi_*: sqrt(disc) enters through 1 + sqrt(disc), which halves and damps its error,
-//     plus ~8 roundings and libm's atan/atan2/hypot -> 12 + 4 kappa (kappa applies only near the double root,
-//     where sqrt(disc) ~ kappa^(-1/2) makes this 12 + 4 sqrt(kappa) in practice; we use the looser bound)
-//   width = atan2(sqrt(disc), 2a + mubar): half the disc error plus 4 roundings -> 8 + 4 kappa
+// Bounds, with kappa = e_c/(e_o - e_c), the band's condition number (the rounding of e_c inside the computation is
+// an ulp-size perturbation of the input, which near the double root moves the discriminant by kappa ulps):
+//   disc = ((e_o - e_c)/e_o)(1 + r/g^2): e_c's <= 5 ulps amplified by kappa, plus 4 roundings -> 8 + 6 kappa
+//   width = atan2(sqrt(disc), 2a + mubar): half of disc's relative error plus 4 roundings -> 8 + 3 kappa
+//   tan_lo, cot_hi, theta_*, chi_*: sqrt(disc) ~ kappa^(-1/2) enters only through 1 + sqrt(disc), so its relative
+//     error eps kappa/2 becomes an absolute eps sqrt(kappa)/2; with ~8 roundings, hypot and atan: 12 + 2 sqrt(kappa)
 TEST_CASE_TEMPLATE("theory::sliding_band: roots, edges and width of Eq. (14) against mpmath", T, float, double,
                    long double) {
   long double worst[8] = {0};
@@ -98,7 +97,7 @@ TEST_CASE_TEMPLATE("theory::sliding_band: roots, edges and width of Eq. (14) aga
     const long double kappa = parse_ref(r.f[14]);
     const sliding_band<T> b = sliding_band_at(c, e_o);
     REQUIRE(b.sliding);
-    const long double edge_tol = 12 + 4 * kappa, width_tol = 8 + 4 * kappa, disc_tol = 8 + 6 * kappa;
+    const long double edge_tol = 12 + 2 * std::sqrt(kappa), width_tol = 8 + 3 * kappa, disc_tol = 8 + 6 * kappa;
     const long double errs[8] = {ulps(b.roots.tan_lo, parse_ref(r.f[6])), ulps(b.roots.cot_hi, parse_ref(r.f[7])),
                                  ulps(b.theta_lo, parse_ref(r.f[8])),     ulps(b.theta_hi, parse_ref(r.f[9])),
                                  ulps(b.chi_lo, parse_ref(r.f[10])),      ulps(b.chi_hi, parse_ref(r.f[11])),
@@ -155,7 +154,7 @@ TEST_CASE_TEMPLATE("theory::sliding_band: roots satisfy Eq. (14) in 50-digit ari
     const mp50 q_lo = (a * t * t - t + mb + a) / (a * t * t + t + mb + a);
     const mp50 q_hi = (a - k + (mb + a) * k * k) / (a + k + (mb + a) * k * k);
     const long double kappa = static_cast<long double>(mp50(r.critical_strain) / (mp50(e_o) - mp50(r.critical_strain)));
-    const long double tol = (16 + 8 * kappa) * theory_test::eps_of<T>();  // the root bound above, in residual form
+    const long double tol = (16 + 4 * std::sqrt(kappa)) * theory_test::eps_of<T>();  // the root bound above, as a residual
     CHECK(std::fabs(static_cast<long double>(q_lo)) <= tol);
     CHECK(std::fabs(static_cast<long double>(q_hi)) <= tol);
   }

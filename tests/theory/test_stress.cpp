@@ -48,38 +48,34 @@ stress_params<T> params_from(const theory_test::row& r) {
   p.kr_ratio = parse<T>(r.f[10]);
   p.band = r.f[11] == "exact" ? band_model::exact : band_model::paper_single_angle;
   p.slip = r.f[12] == "coulomb" ? slip_law::coulomb : slip_law::seed_eq19;
+  if (r.f[13] != "-") p.criterion = contact_params<T>{parse<T>(r.f[13]), parse<T>(r.f[14]), p.mu, p.F0, parse<T>(r.f[15])};
   return p;
-}
-
-template <class T>
-T smaller_critical_strain(const stress_params<T>& p) {
-  T e = critical_strain(sliding_contact(p));
-  if (p.m == 2 && p.slip == slip_law::coulomb) e = std::min(e, critical_strain(rolling_contact(p)));
-  return e;
 }
 }  // namespace
 
 // Bound (docs/theory.md): the terms are sums of positive parts, each a product of a one-sided or Gauss form
-// (<= 24 ulps) with 3-5 roundings of the prefactors; the edges enter with their own error (12 + 4 kappa ulps) but,
-// the force being continuous at an edge, only to second order - except for slip_law::seed_eq19, whose force jumps
-// at the edges (mu P vs m k_t s), so there an edge error dtheta moves sigma by (jump) dtheta: 48 + 8 kappa ulps.
+// (<= 24 ulps) with 3-5 roundings of the prefactors -> 32 ulps. The band edges carry eps (12 + 2 sqrt(kappa))
+// (test_sliding.cpp) but enter only to second order where the force is continuous at the edges (Coulomb with the
+// chains' own criterion). Where it jumps (slip_law::seed_eq19, an external criterion) an edge error moves sigma by
+// the jump times the error: 48 + 8 sqrt(kappa) ulps for the jumps of these rows (jump/sigma <= ~2).
 TEST_CASE_TEMPLATE("theory::sigma33: closed form against mpmath quadrature of Eq. (17)", T, float, double, long double) {
   long double worst = 0, worst_coulomb = 0;
   for (const auto& r : theory_test::reference_rows<T>("sigma")) {
     const stress_params<T> p = params_from<T>(r);
-    const T e_o = parse<T>(r.f[13]);
-    const T ec = smaller_critical_strain(p);
+    const T e_o = parse<T>(r.f[16]);
+    const T ec = onset_strain(p);
     const long double kappa = (e_o > ec && ec > 0) ? (long double)ec / ((long double)e_o - ec) : 0;
-    const long double tol = 32 + (p.slip == slip_law::seed_eq19 ? 16 + 8 * kappa : 0);
-    const long double err = ulps(sigma33(p, e_o), parse_ref(r.f[14]));
-    if (p.slip == slip_law::coulomb) worst_coulomb = std::max(worst_coulomb, err);
+    const bool jumps = p.slip == slip_law::seed_eq19 || p.criterion.has_value();
+    const long double tol = 32 + (jumps ? 16 + 8 * std::sqrt(kappa) : 0);
+    const long double err = ulps(sigma33(p, e_o), parse_ref(r.f[17]));
+    if (!jumps) worst_coulomb = std::max(worst_coulomb, err);
     CHECK_MESSAGE(err <= tol, "row e_o/e_c = " << double(e_o / ec) << " m " << p.m << " " << r.f[11] << " " << r.f[12]
                                               << " mubar " << double(p.mu * p.k_n / p.k_t) << ": " << double(err) << " ulps");
-    CHECK(ulps(sigma33_elastic(p, e_o), parse_ref(r.f[15])) <= 8);  // 6 roundings of positive terms
+    CHECK(ulps(sigma33_elastic(p, e_o), parse_ref(r.f[18])) <= 8);  // 6 roundings of positive terms
     worst = std::max(worst, err);
   }
-  MESSAGE(theory_test::type_name<T>() << ": worst sigma33 error " << double(worst) << " ulps (slip_law::coulomb "
-                                       << double(worst_coulomb) << ")");
+  MESSAGE(theory_test::type_name<T>() << ": worst sigma33 error " << double(worst)
+                                       << " ulps (continuous force: coulomb, own criterion: " << double(worst_coulomb) << ")");
 }
 
 // Closed form vs adaptive quadrature of the defining integrand (split at the band edges) for a grid of models and
@@ -94,7 +90,7 @@ TEST_CASE_TEMPLATE("theory::sigma33: closed form against Boost quadrature (Gauss
   const tanh_sinh_integrator<T> ts(tol);
   long double worst = 0;
   for (T mubar_t : {T(1e-6), T(0.05), T(0.5), T(2), T(1e3)}) {
-    for (int variant = 0; variant < 6; ++variant) {
+    for (int variant = 0; variant < 8; ++variant) {
       stress_params<T> p = table_one<T>();
       p.k_t = T(0.5) / mubar_t;
       if (variant == 1) p.m = 2;
@@ -102,16 +98,18 @@ TEST_CASE_TEMPLATE("theory::sigma33: closed form against Boost quadrature (Gauss
       if (variant == 3) p.band = band_model::paper_single_angle;
       if (variant == 4) p.slip = slip_law::seed_eq19;
       if (variant == 5) { p.slip = slip_law::seed_eq19; p.m = 2; p.band = band_model::paper_single_angle; }
-      const T ec = smaller_critical_strain(p);
+      if (variant == 6) p.criterion = contact_params<T>{T(1), T(0.3), p.mu, p.F0, T(0.25)};  // external criterion
+      if (variant == 7) { p.criterion = contact_params<T>{T(2), T(1), p.mu, p.F0, T(0.5)}; p.m = 2; p.mu_r = T(0.2); }
+      const T ec = onset_strain(p);
       for (T factor : {T(0.3), T(0.999), T(1.001), T(1.1), T(2), T(5), T(30), T(1e3), T(1e6)}) {
         const T e_o = factor * ec;
         const T closed = sigma33(p, e_o);
         const quadrature_result<T> q1 = sigma33_quadrature(p, e_o, gk);
         const quadrature_result<T> q2 = sigma33_quadrature(p, e_o, ts);
-        // Eq. (19)'s force jumps at the band edges, and the quadrature's breakpoints are the edges rounded to T
+        // Eq. (19)'s force (and an external criterion's) jumps at the band edges, and the quadrature's breakpoints are the edges rounded to T
         // as angles (half an ulp of ~1, not of the distance to pi/2): that moves sigma by jump x ulp(edge)/2.
         T jump_term = 0;
-        if (p.slip == slip_law::seed_eq19) {
+        if (p.slip == slip_law::seed_eq19 || p.criterion) {
           const sigma33_integrand<T> f(p, e_o);
           for (T edge : f.breakpoints()) {
             if (edge == T(0) || edge == detail::half_pi<T>()) continue;

@@ -89,8 +89,16 @@ TEST_CASE_TEMPLATE("theory::yield_stress: reduces to the printed Eq. (21) and to
     const long double lnphi = std::fabs(std::log((long double)phi));
     CHECK(ulps(yield_stress(y, phi), printed) <= 16 + 12 * lnphi);  // bound of the previous test at these exponents
     const stress_params<T> p = chain_stress_params(y, phi);
-    const T via_sigma = sigma33_elastic(p, yield_strain(y, phi).strain);
+    const T e_y = yield_strain(y, phi).strain;
+    const T via_sigma = sigma33_elastic(p, e_y);
     CHECK(ulps(via_sigma, (long double)yield_stress(y, phi)) <= 32 + 24 * lnphi);  // two routes, each bounded as above
+    // the seed's reading (chain forces, particle criterion): the full closed form is still elastic at e_y and
+    // leaves the elastic line just above it
+    const stress_params<T> seed = seed_stress_params(y, phi);
+    CHECK(onset_strain(seed) == e_y);
+    CHECK(ulps(sigma33(seed, e_y), (long double)yield_stress(y, phi)) <= 32 + 24 * lnphi);
+    CHECK_FALSE(sigma33_terms(seed, e_y).sliding);
+    CHECK(sigma33_terms(seed, T(1.01) * e_y).sliding);
   }
 }
 

@@ -135,6 +135,11 @@ stress_params<To> convert(const stress_params<From>& p) {
   q.kr_ratio = static_cast<To>(p.kr_ratio);
   q.band = p.band;
   q.slip = p.slip;
+  if (p.criterion) {
+    const contact_params<From>& c = *p.criterion;
+    q.criterion = contact_params<To>{static_cast<To>(c.k_n), static_cast<To>(c.k_t), static_cast<To>(c.mu),
+                                     static_cast<To>(c.F0), static_cast<To>(c.lever)};
+  }
   return q;
 }
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "gelmech/theory/angular_integrals.hpp"
@@ -43,6 +44,11 @@ struct stress_params {
   Real kr_ratio = 1;    ///< k_r/(k_t q^2) [-], > 0 (read when m = 2); Eq. (3) gives 1
   band_model band = band_model::exact;
   slip_law slip = slip_law::coulomb;
+  /// The contact whose Eq. (13) decides which contacts slide (only its band is used; the forces stay the chain's).
+  /// Empty: the chain contact (k_n, k_t, mu, F0, q) itself - self-consistent, and the force is continuous at the
+  /// band edges. The seed's Eq. (19)-(20) take theta_r from the particle-level Eq. (14) (lever D/2, particle k_n,
+  /// k_t) while P and T are the chain's: criterion = particle_contact(k_n, k_t, mu, F0, D) reproduces that.
+  std::optional<contact_params<Real>> criterion;
 };
 
 template <class Real>
@@ -61,6 +67,7 @@ void validate(const char* where, const stress_params<Real>& p) {
     require_positive(where, "kr_ratio", p.kr_ratio);
     if (p.slip == slip_law::coulomb) require_nonnegative(where, "mu_r", p.mu_r);
   }
+  if (p.criterion) validate(where, *p.criterion);
 }
 
 /// The chain contact of the sliding spring: (k_n,c, k_t,c, mu, F0, lever q).
@@ -73,6 +80,29 @@ contact_params<Real> sliding_contact(const stress_params<Real>& p) {
 template <class Real>
 contact_params<Real> rolling_contact(const stress_params<Real>& p) {
   return {p.k_n, p.kr_ratio * p.k_t, p.mu_r, p.F0, p.q};
+}
+
+/// The contact whose band decides where the sliding spring slides: p.criterion, or the chain contact.
+template <class Real>
+contact_params<Real> sliding_criterion(const stress_params<Real>& p) {
+  return p.criterion ? *p.criterion : sliding_contact(p);
+}
+
+/// The same for the rolling spring: the criterion contact with k_t -> kr_ratio k_t, mu -> mu_r (rolling.hpp).
+template <class Real>
+contact_params<Real> rolling_criterion(const stress_params<Real>& p) {
+  if (!p.criterion) return rolling_contact(p);
+  const contact_params<Real>& c = *p.criterion;
+  return {c.k_n, p.kr_ratio * c.k_t, p.mu_r, c.F0, c.lever};
+}
+
+/// The strain at which the first contacts slide or roll: the smaller critical strain (Eq. 15) of the active springs.
+template <class Real>
+Real onset_strain(const stress_params<Real>& p) {
+  validate("gelmech::theory::onset_strain", p);
+  Real e = critical_strain(sliding_criterion(p));
+  if (p.m == 2 && p.slip == slip_law::coulomb) e = std::min(e, critical_strain(rolling_criterion(p)));
+  return e;
 }
 
 /// Total elastic tangential stiffness: k_t for m = 1, k_t (1 + kr_ratio) for m = 2 (= 2 k_t, the seed's m k_t).
@@ -127,10 +157,10 @@ stress_terms<Real> sigma33_terms(const stress_params<Real>& p, Real e_o) {
   };
 
   if (p.slip == slip_law::coulomb) {
-    add_spring(sliding_contact(p), p.k_t, true, p.mu);
-    if (p.m == 2) add_spring(rolling_contact(p), p.kr_ratio * p.k_t, true, p.mu_r);
+    add_spring(sliding_criterion(p), p.k_t, true, p.mu);
+    if (p.m == 2) add_spring(rolling_criterion(p), p.kr_ratio * p.k_t, true, p.mu_r);
   } else {  // Eq. (19) as printed: one band (the sliding one), m k_t s outside it, mu P inside it
-    add_spring(sliding_contact(p), elastic_tangential_stiffness(p), false, p.mu);
+    add_spring(sliding_criterion(p), elastic_tangential_stiffness(p), false, p.mu);
   }
   t.normal *= K;
   t.tangential_elastic *= K;
@@ -158,9 +188,9 @@ Real sigma33_elastic(const stress_params<Real>& p, Real e_o) {
 
 /// The integrand of Eq. (17) as defined, for quadrature: f(theta) = -K F_3 n_3 sin(theta) with F_i = -P n_i + T_i
 /// (Eq. 9), P = k_n delta, delta and s from Eq. (7)-(8), T_3 = -T sin(theta), and T from the Coulomb rule
-/// T = min(k s, mu (P + F0)) applied pointwise (exact band) or from theta > theta_r (paper's single angle). The closed
-/// form is not used; the bands only supply the kinks as breakpoints, theta_r for the single-angle model, and the
-/// jump locations of slip_law::seed_eq19.
+/// T = min(k s, mu (P + F0)) applied pointwise (exact band, own criterion) or by band membership (paper's single
+/// angle, an external criterion, slip_law::seed_eq19). The closed form is not used; the bands only supply the kinks
+/// as breakpoints and, where the force jumps, the jump locations (so that they coincide with the breakpoints).
 template <class Real>
 class sigma33_integrand {
  public:
@@ -169,9 +199,11 @@ class sigma33_integrand {
     validate(where, p);
     require_nonnegative(where, "e_o", e_o);
     K_ = p.q * p.n_c * p.z_c * p.alpha;
-    slide_ = sliding_band_at(sliding_contact(p), e_o, p.band);
+    slide_ = sliding_band_at(sliding_criterion(p), e_o, p.band);
     has_roll_ = (p.m == 2 && p.slip == slip_law::coulomb);
-    if (has_roll_) roll_ = sliding_band_at(rolling_contact(p), e_o, p.band);
+    if (has_roll_) roll_ = sliding_band_at(rolling_criterion(p), e_o, p.band);
+    // With an external criterion the force jumps at its band edges, like Eq. (19)'s: membership by the band.
+    by_band_ = (p.band == band_model::paper_single_angle) || p.criterion.has_value();
     breaks_ = {Real(0), detail::half_pi<Real>()};
     auto add = [&](const sliding_band<Real>& b) {
       if (!b.sliding) return;
@@ -217,7 +249,7 @@ class sigma33_integrand {
   Real spring(Real k, Real f, const sliding_band<Real>& b, Real theta, Real s, Real P) const {
     const Real elastic = k * s;             // Eq. (12)
     const Real cap = f * (P + p_.F0);       // T_r = mu (P + F0)
-    if (p_.band == band_model::exact) return std::min(elastic, cap);  // Coulomb, Eq. (13)
+    if (!by_band_) return std::min(elastic, cap);  // Coulomb, Eq. (13), pointwise
     return b.contains(theta) ? cap : elastic;
   }
 
@@ -227,6 +259,7 @@ class sigma33_integrand {
   sliding_band<Real> slide_{};
   sliding_band<Real> roll_{};
   bool has_roll_ = false;
+  bool by_band_ = false;
   std::vector<Real> breaks_;
 };
 

@@ -68,7 +68,11 @@ Real load_bearing_fraction(const yield_params<Real>& y, Real phi) {
   return y.alpha_prefactor * pow(phi, y.alpha_exponent);
 }
 
-/// The chain-level inputs of Eq. (17) at volume fraction phi.
+template <class Real>
+contact_params<Real> yield_contact(const yield_params<Real>& y, Real phi);
+
+/// The chain-level inputs of Eq. (17) at volume fraction phi, self-consistent: the chains' own contact (k_n,c,
+/// k_t,c, lever q) decides where they slide (seed_stress_params below gives the seed's mixed reading).
 template <class Real>
 stress_params<Real> chain_stress_params(const yield_params<Real>& y, Real phi) {
   constexpr const char* where = "gelmech::theory::chain_stress_params";
@@ -101,6 +105,17 @@ contact_params<Real> yield_contact(const yield_params<Real>& y, Real phi) {
   const Real kt = chain_tangential_stiffness(y.chain, phi, y.k_t);
   const Real lever = (y.level == yield_strain_level::chain) ? chain_length(y.chain, phi, y.D) : y.D / Real(2);
   return {kn, kt, y.mu, y.F0, lever};
+}
+
+/// The seed's reading of Eq. (19)-(20): chain forces, but theta_r from Eq. (14) of yield_contact (the particle
+/// contact by default), so sigma33 leaves the elastic line exactly at the yield strain of Eq. (21). Mixing the
+/// levels is not consistent beyond e_y (docs/theory.md, "Levels"): the particle cap mu (P + F0) can exceed the
+/// chain's elastic force k_t,c s, so the stress jumps up instead of softening.
+template <class Real>
+stress_params<Real> seed_stress_params(const yield_params<Real>& y, Real phi) {
+  stress_params<Real> p = chain_stress_params(y, phi);
+  p.criterion = yield_contact(y, phi);
+  return p;
 }
 
 /// e_y: min(e_c, e_c,r) (m = 2) or e_c (m = 1) of yield_contact.

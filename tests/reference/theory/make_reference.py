@@ -8,7 +8,9 @@ Every value is computed from the *definitions* of the seed's THEORY section, nev
          k_t s - mu (k_n delta + F0) (Eq. 13) just inside and outside each edge
   integ  mpmath.quad (tanh-sinh) of sin^3 cos^2, cos^3 sin^2, sin^2 cos, cos^4 sin over [a, b]
   sigma  mpmath.quad of -K F_3 n_3 sin(theta) (Eq. 17) with F = -P n + T built from the vectors u = L e n (Eq. 5),
-         delta = -u.n, s = |u - (u.n) n|, P = k_n delta, T = min(k s, f (P + F0)) per spring, split at the roots
+         delta = -u.n, s = |u - (u.n) n|, P = k_n delta, T = min(k s, f (P + F0)) per spring (or, with an external
+         criterion / the paper's single angle / Eq. 19 as printed, the cap inside that criterion's band), split at
+         the roots
   chain  Kantor-Webman scalings from their definitions
   yield  P_Y = q^2 n_c z alpha e_y (k_n,c/5 + 2 m_eff k_t,c/15) composed from the chain quantities (not Eq. 21's
          merged power), its exponent by mpmath.diff of ln P_Y in ln phi
@@ -204,8 +206,9 @@ def section_integ():
 
 
 # ---------------------------------------------------------------- Eq. (17)-(20)
-def sigma_ref(kn, kt, mu, F0, q, nc, zc, alpha, m, mu_r, kr, band, slip, eo):
-    """sigma_33 of Eq. (17) by quadrature of the literal integrand."""
+def sigma_ref(kn, kt, mu, F0, q, nc, zc, alpha, m, mu_r, kr, band, slip, eo, crit=None):
+    """sigma_33 of Eq. (17) by quadrature of the literal integrand. crit = (k_n, k_t, lever) of an external
+    sliding criterion (its band decides who slides; the forces stay the chain's)."""
     K = q * nc * zc * alpha
     springs = [(kt, mu)]
     if m == 2 and slip == "coulomb":
@@ -213,18 +216,23 @@ def sigma_ref(kn, kt, mu, F0, q, nc, zc, alpha, m, mu_r, kr, band, slip, eo):
     m_eff = 1 + (m - 1) * kr
     cuts = {mpf(0), pi / 2}
     th_r = []
-    for (k, f) in springs:
-        ec = ec_printed(kn, k, f, F0, q) if (f * F0) != 0 else mpf(0)
+    th_hi = []
+    ckn, ckt, cL = crit if crit is not None else (kn, kt, q)
+    for j, (k, f) in enumerate(springs):
+        kc = ckt if j == 0 else kr * ckt     # the criterion's spring: k_t or kr k_t
+        ec = ec_printed(ckn, kc, f, F0, cL) if (f * F0) != 0 else mpf(0)
         if eo > ec:
-            tlo, thi, *_ = roots(kn, k, f, F0, q, eo)
+            tlo, thi, *_ = roots(ckn, kc, f, F0, cL, eo)
             lo = atan(tlo)
             hi = pi / 2 if thi == mpf("inf") else atan(thi)
             cuts.add(lo)
             if band == "exact":
                 cuts.add(hi)
             th_r.append(lo)
+            th_hi.append(hi if band == "exact" else pi / 2)
         else:
             th_r.append(None)
+            th_hi.append(None)
 
     def integrand(th):
         n = (sin(th), mpf(0), cos(th))
@@ -237,12 +245,13 @@ def sigma_ref(kn, kt, mu, F0, q, nc, zc, alpha, m, mu_r, kr, band, slip, eo):
         T = mpf(0)
         if slip == "coulomb":
             for j, (k, f) in enumerate(springs):
-                if band == "exact":
-                    T += min(k * s, f * (P + F0))
+                if band == "exact" and crit is None:
+                    T += min(k * s, f * (P + F0))      # Coulomb pointwise, Eq. (13)
                 else:
-                    T += f * (P + F0) if (th_r[j] is not None and th > th_r[j]) else k * s
+                    inside = th_r[j] is not None and th_r[j] < th < th_hi[j]
+                    T += f * (P + F0) if inside else k * s
         else:
-            sl = (kt * s > mu * (P + F0)) if band == "exact" else (th_r[0] is not None and th > th_r[0])
+            sl = th_r[0] is not None and th_r[0] < th < th_hi[0]
             T = mu * P if sl else m_eff * kt * s
         Tv = tuple((T * x / s) if s != 0 else mpf(0) for x in sv)
         F3 = -P * n[2] + Tv[2]
@@ -252,7 +261,8 @@ def sigma_ref(kn, kt, mu, F0, q, nc, zc, alpha, m, mu_r, kr, band, slip, eo):
 
 
 def section_sigma():
-    print("# sigma <class> k_n k_t mu F0 q n_c z_c alpha m mu_r kr_ratio band slip e_o | sigma33 elastic")
+    print("# sigma <class> k_n k_t mu F0 q n_c z_c alpha m mu_r kr_ratio band slip crit_k_n crit_k_t crit_lever e_o"
+          " | sigma33 elastic   (crit_* = - : the chain contact decides who slides)")
     mp.dps = 50
     base = dict(kn=1, kt=1, mu=0.5, F0=0.005, q=0.5, nc=1, zc=4, alpha=0.5, m=1, mu_r=0.5, kr=1, band="exact", slip="coulomb")
     variants = [
@@ -269,27 +279,35 @@ def section_sigma():
         ("f", {"kt": 5e-13}),           # mubar = 1e12
         ("f", {"kn": 0.0253, "kt": 2.5e-4, "q": 9.94, "nc": 0.00485, "alpha": 0.39}),  # chains at phi = 0.2
         ("f", {"F0": 1e-20}),
+        # the seed's mixed reading: chain forces at phi = 0.2, sliding decided by the particle contact (lever D/2)
+        ("f", {"kn": 0.0253, "kt": 2.5e-4, "q": 9.94, "nc": 0.00485, "alpha": 0.39, "crit": (1, 1, 0.5)}),
+        ("f", {"kn": 0.0253, "kt": 2.5e-4, "q": 9.94, "nc": 0.00485, "alpha": 0.39, "crit": (1, 1, 0.5),
+               "m": 2, "mu_r": 0.3}),
+        ("f", {"crit": (1, 0.2, 0.5), "band": "paper"}),
     ]
     factors = {"f": [0.5, 1 + 2.0 ** -10, 1.5, 3, 100, 1e6], "d": [1 + 1e-9]}
     for cls0, v in variants:
         p = dict(base)
         p.update(v)
         for cls, fs in factors.items():
-            pr = {k: (rnd(x, cls) if not isinstance(x, str) and k not in ("m",) else x) for k, x in p.items()}
-            ecs = [ec_printed(pr["kn"], pr["kt"], pr["mu"], pr["F0"], pr["q"])]
+            pr = {k: (rnd(x, cls) if not isinstance(x, str) and k not in ("m", "crit") else x) for k, x in p.items()}
+            crit = tuple(rnd(x, cls) for x in pr["crit"]) if "crit" in pr else None
+            ckn, ckt, cL = crit if crit is not None else (pr["kn"], pr["kt"], pr["q"])
+            ecs = [ec_printed(ckn, ckt, pr["mu"], pr["F0"], cL)]
             if pr["m"] == 2 and pr["slip"] == "coulomb":
-                ecs.append(ec_printed(pr["kn"], pr["kr"] * pr["kt"], pr["mu_r"], pr["F0"], pr["q"]))
+                ecs.append(ec_printed(ckn, pr["kr"] * ckt, pr["mu_r"], pr["F0"], cL))
             ec = min(ecs)
             for f in fs:
                 eo = rnd(ec * mpf(f), cls) if ec > 0 else rnd(mpf(f) * mpf("0.01"), cls)
                 if f > 1 and ec > 0 and not eo > ec:
                     continue
                 s = sigma_ref(pr["kn"], pr["kt"], pr["mu"], pr["F0"], pr["q"], pr["nc"], pr["zc"], pr["alpha"],
-                              pr["m"], pr["mu_r"], pr["kr"], pr["band"], pr["slip"], eo)
+                              pr["m"], pr["mu_r"], pr["kr"], pr["band"], pr["slip"], eo, crit)
                 m_eff = 1 + (pr["m"] - 1) * pr["kr"]
                 el = pr["q"] * pr["nc"] * pr["zc"] * pr["alpha"] * pr["q"] * eo * (pr["kn"] / 5 + 2 * m_eff * pr["kt"] / 15)
                 out("sigma", cls, pr["kn"], pr["kt"], pr["mu"], pr["F0"], pr["q"], pr["nc"], pr["zc"], pr["alpha"],
-                    str(pr["m"]), pr["mu_r"], pr["kr"], pr["band"], pr["slip"], eo, s, el)
+                    str(pr["m"]), pr["mu_r"], pr["kr"], pr["band"], pr["slip"],
+                    *(crit if crit is not None else ("-", "-", "-")), eo, s, el)
     mp.dps = 150
 
 
