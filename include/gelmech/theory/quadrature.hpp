@@ -118,9 +118,14 @@ class tanh_sinh_integrator {
       ++r.evaluations;
       return f(x);
     };
+    // Integrate on [-1, 1]: Boost 1.74 maps [a, b] with a guard band of one ulp of (a+b)/(b-a) at each end, which
+    // for a short piece far from 0 (e.g. [theta_hi, pi/2] of width 1e-6 in float) exceeds its abscissa spacing and
+    // trips its internal assertion (debug builds) or drops nodes (release builds).
+    const Real mid = a / Real(2) + b / Real(2), half = b / Real(2) - a / Real(2);
+    auto mapped = [&](Real x) { return half * counted(mid + half * x); };
     Real err = 0, l1 = 0;
     std::size_t levels = 0;
-    r.value = ts_.integrate(counted, a, b, tolerance_, &err, &l1, &levels);
+    r.value = ts_.integrate(mapped, Real(-1), Real(1), tolerance_, &err, &l1, &levels);
     r.error = err;
     r.l1 = l1;
     r.pieces = 1;
