@@ -106,7 +106,7 @@ void synthetic(const yield_params<T>& truth, std::vector<T>& phi, std::vector<T>
 }
 }  // namespace
 
-TEST_CASE_TEMPLATE("theory::fit_yield_stress: recovers the parameters of noise-free data", T, double, long double) {
+TEST_CASE_TEMPLATE("theory::fit_yield_stress: recovers the parameters of noise-free data", T, float, double, long double) {
   yield_params<T> truth;
   truth.alpha_prefactor = T(2.1);
   truth.chain.d_1 = T(1.45);
@@ -129,7 +129,7 @@ TEST_CASE_TEMPLATE("theory::fit_yield_stress: recovers the parameters of noise-f
 // With alpha_0 and a free and everything else fixed, ln P_Y = ln alpha_0 + a ln phi + g(phi): linear least squares.
 // LM with a numerical Jacobian must reproduce the OLS estimate (fit_power_law of P_Y / phi^a0-free part) and its
 // covariance s^2 (X^T X)^-1 - an independent closed-form route to the same numbers.
-TEST_CASE_TEMPLATE("theory::fit_yield_stress: linear case equals the closed-form OLS and its covariance", T, double,
+TEST_CASE_TEMPLATE("theory::fit_yield_stress: linear case equals the closed-form OLS and its covariance", T, float, double,
                    long double) {
   yield_params<T> truth;
   std::vector<T> phi, P;
@@ -157,7 +157,7 @@ TEST_CASE_TEMPLATE("theory::fit_yield_stress: linear case equals the closed-form
   CHECK(std::abs(r.values[1] - T(4) / T(3)) <= T(4) * r.std_errors[1]);
 }
 
-TEST_CASE_TEMPLATE("theory::fit_yield_stress: known sigma gives the unscaled covariance (J^T J)^-1", T, double,
+TEST_CASE_TEMPLATE("theory::fit_yield_stress: known sigma gives the unscaled covariance (J^T J)^-1", T, float, double,
                    long double) {
   yield_params<T> truth;
   std::vector<T> phi, P;
@@ -166,11 +166,14 @@ TEST_CASE_TEMPLATE("theory::fit_yield_stress: known sigma gives the unscaled cov
   o.sigma_log.assign(phi.size(), T(0.05));
   const yield_fit_result<T> w = fit_yield_stress(phi, P, yield_params<T>{}, fit_alpha_prefactor | fit_d_1, o);
   const yield_fit_result<T> u = fit_yield_stress(phi, P, yield_params<T>{}, fit_alpha_prefactor | fit_d_1);
-  // equal weights: same optimum; covariances differ by the factor s^2 / sigma^2 = (ssr_u/dof) / 0.05^2
-  CHECK(std::abs(w.values[1] - u.values[1]) <= T(1e-8));
+  // equal weights: same optimum (to the step tolerance sqrt(eps)); covariances differ by the factor
+  // s^2 / sigma^2 = (ssr_u/dof) / 0.05^2 (to the Jacobian's eps^(2/3)); ssr by 1/sigma^2 (to a few eps, as the
+  // optimum's difference enters only to second order)
+  const T eps = std::numeric_limits<T>::epsilon();
+  CHECK(std::abs(w.values[1] - u.values[1]) <= T(10) * std::sqrt(eps));
   const T factor = (u.ssr / T(u.dof)) / (T(0.05) * T(0.05));
-  CHECK(std::abs(u.covariance(1, 1) / (w.covariance(1, 1) * factor) - T(1)) <= T(1e-6));
-  CHECK(std::abs(w.ssr - u.ssr / (T(0.05) * T(0.05))) <= T(1e-8) * w.ssr);
+  CHECK(std::abs(u.covariance(1, 1) / (w.covariance(1, 1) * factor) - T(1)) <= T(100) * std::cbrt(eps) * std::cbrt(eps));
+  CHECK(std::abs(w.ssr - u.ssr / (T(0.05) * T(0.05))) <= T(100) * eps * w.ssr);
 }
 
 TEST_CASE("theory::fit_yield_stress: degenerate parameters and bad data are reported") {
