@@ -157,7 +157,7 @@ void write_csv_atomically(const table& t, const std::filesystem::path& dir) {
 std::vector<table> compute(const options& o) {
   constexpr double deg = 180.0 / 3.14159265358979323846;
   table crit{"critical_strain", "Critical strains (particle level, Eq. 15-16; yield strain at level '" + o.level + "')",
-             {"F0/(knD)", "e_c", "e_c_rolling", "e_y(phi)", "yields_by"}, {}};
+             {"F0/(knD)", "e_c", "e_c_rolling", "e_y(phi=" + num(o.phi, 4) + ")", "yields_by"}, {}};
   table band{"sliding_band", "Sliding band at particle level (Eq. 13-14, " + o.band +
                                  " model): contacts with theta_lo < theta < theta_hi slide",
              {"F0/(knD)", "e_o", "e_o/e_c", "sliding", "theta_lo[deg]", "theta_hi[deg]", "width[deg]", "fraction"}, {}};
