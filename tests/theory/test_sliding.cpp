@@ -24,15 +24,15 @@ contact_params<T> contact_from(const theory_test::row& r, std::size_t i0 = 0) {
 }
 }  // namespace
 
-// Bound: e_c = (2 mu F0 / (k_t L)) (mubar + hypot(mubar, 1)) has 7 roundings (<= 0.5 ulp each) and hypot
-// (<= 1 ulp in glibc), so |error| <= 4.5 ulps; 6 leaves room for the reference's own rounding to long double.
+// Bound: e_c is evaluated in double-word arithmetic (relative error ~30 eps^2) and rounded once, so it is within
+// 0.5 ulp (+ O(eps^2)); the reference, read into long double, adds up to 0.5 ulp for long double: 1 ulp.
 TEST_CASE_TEMPLATE("theory::critical_strain: Eq. (15) against mpmath at the extremes", T, float, double, long double) {
   long double worst = 0;
   for (const auto& r : theory_test::reference_rows<T>("ec")) {
     const contact_params<T> c = contact_from<T>(r);
     const T ec = critical_strain(c);
     const long double err = ulps(ec, parse_ref(r.f[5]));
-    CHECK_MESSAGE(err <= 6, "mubar = " << double(c.mu * c.k_n / c.k_t) << " F0 = " << double(c.F0) << ": " << double(err) << " ulps");
+    CHECK_MESSAGE(err <= 1, "mubar = " << double(c.mu * c.k_n / c.k_t) << " F0 = " << double(c.F0) << ": " << double(err) << " ulps");
     worst = std::max(worst, err);
   }
   MESSAGE(theory_test::type_name<T>() << ": worst e_c error " << double(worst) << " ulps");
@@ -48,7 +48,7 @@ TEST_CASE_TEMPLATE("theory::critical_strain: matches the printed Eq. (15) evalua
     const contact_params<T> c{T(1), T(std::pow(10.0, u(rng))), T(0.5), T(std::pow(10.0, v(rng))), T(0.5)};
     const mp50 mb = mp50(c.mu) * mp50(c.k_n) / mp50(c.k_t);
     const mp50 ref = 4 * mp50(c.mu) * mp50(c.F0) / (mp50(c.k_t) * 2 * mp50(c.lever) * (sqrt(mb * mb + 1) - mb));
-    CHECK(ulps(critical_strain(c), static_cast<long double>(ref)) <= 6);  // bound as in the test above
+    CHECK(ulps(critical_strain(c), static_cast<long double>(ref)) <= 1);  // bound as in the test above
   }
 }
 
@@ -64,7 +64,7 @@ TEST_CASE_TEMPLATE("theory::critical_strain: vanishes with F0 or mu, and scales 
   const T kt = T(1e12);
   const T ec0 = critical_strain(contact_params<T>{T(1), kt, T(0.5), T(0.005), T(0.5)});
   const long double mubar = 0.5L / (long double)kt;
-  CHECK(ulps(ec0, 2.0L * 0.5L * (long double)T(0.005) / ((long double)kt * 0.5L) * (1 + mubar)) <= 6);
+  CHECK(ulps(ec0, 2.0L * 0.5L * (long double)T(0.005) / ((long double)kt * 0.5L) * (1 + mubar)) <= 1);
 }
 
 TEST_CASE("theory::critical_strain: invalid input names function, parameter and value") {
@@ -82,12 +82,13 @@ TEST_CASE("theory::critical_strain: invalid input names function, parameter and 
         "gelmech::theory::particle_contact: D = -1 must be finite and > 0");
 }
 
-// Bounds, with kappa = e_c/(e_o - e_c), the band's condition number (the rounding of e_c inside the computation is
-// an ulp-size perturbation of the input, which near the double root moves the discriminant by kappa ulps):
-//   disc = ((e_o - e_c)/e_o)(1 + r/g^2): e_c's <= 5 ulps amplified by kappa, plus 4 roundings -> 8 + 6 kappa
-//   width = atan2(sqrt(disc), 2a + mubar): half of disc's relative error plus 4 roundings -> 8 + 3 kappa
-//   tan_lo, cot_hi, theta_*, chi_*: sqrt(disc) ~ kappa^(-1/2) enters only through 1 + sqrt(disc), so its relative
-//     error eps kappa/2 becomes an absolute eps sqrt(kappa)/2; with ~8 roundings, hypot and atan: 12 + 2 sqrt(kappa)
+// Bounds. kappa = e_c/(e_o - e_c) is the band's condition number, but e_o - e_c is formed from the double-word e_c
+// (error ~30 eps^2 e_c), so it is accurate to 1 ulp + 30 eps kappa ulps, negligible up to kappa ~ 1/eps:
+//   disc = (excess/e_o)(1 + r/g^2): 1 + 4 roundings (+ 30 eps kappa)               -> 8 ulps
+//   width = atan2(sqrt(disc), 2a + mubar): half of disc's error plus 4 roundings and atan2 -> 8 ulps
+//   tan_lo, cot_hi, theta_*, chi_*: ~8 roundings, hypot and atan                    -> 12 ulps
+// (The naive 1 - 4a(mubar + a) or e_o - e_c with e_c rounded would be off by ~kappa ulps: these rows have kappa up
+// to 1e15.)
 TEST_CASE_TEMPLATE("theory::sliding_band: roots, edges and width of Eq. (14) against mpmath", T, float, double,
                    long double) {
   long double worst[8] = {0};
@@ -97,7 +98,8 @@ TEST_CASE_TEMPLATE("theory::sliding_band: roots, edges and width of Eq. (14) aga
     const long double kappa = parse_ref(r.f[14]);
     const sliding_band<T> b = sliding_band_at(c, e_o);
     REQUIRE(b.sliding);
-    const long double edge_tol = 12 + 2 * std::sqrt(kappa), width_tol = 8 + 3 * kappa, disc_tol = 8 + 6 * kappa;
+    const long double slack = 30 * theory_test::eps_of<T>() * kappa;
+    const long double edge_tol = 12 + slack, width_tol = 8 + slack, disc_tol = 8 + slack;
     const long double errs[8] = {ulps(b.roots.tan_lo, parse_ref(r.f[6])), ulps(b.roots.cot_hi, parse_ref(r.f[7])),
                                  ulps(b.theta_lo, parse_ref(r.f[8])),     ulps(b.theta_hi, parse_ref(r.f[9])),
                                  ulps(b.chi_lo, parse_ref(r.f[10])),      ulps(b.chi_hi, parse_ref(r.f[11])),
@@ -153,8 +155,7 @@ TEST_CASE_TEMPLATE("theory::sliding_band: roots satisfy Eq. (14) in 50-digit ari
     const mp50 t = mp50(r.tan_lo), k = mp50(r.cot_hi);
     const mp50 q_lo = (a * t * t - t + mb + a) / (a * t * t + t + mb + a);
     const mp50 q_hi = (a - k + (mb + a) * k * k) / (a + k + (mb + a) * k * k);
-    const long double kappa = static_cast<long double>(mp50(r.critical_strain) / (mp50(e_o) - mp50(r.critical_strain)));
-    const long double tol = (16 + 4 * std::sqrt(kappa)) * theory_test::eps_of<T>();  // the root bound above, as a residual
+    const long double tol = 16 * theory_test::eps_of<T>();  // the 12-ulp root bound above, as a residual, rounded up
     CHECK(std::fabs(static_cast<long double>(q_lo)) <= tol);
     CHECK(std::fabs(static_cast<long double>(q_hi)) <= tol);
   }

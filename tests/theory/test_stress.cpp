@@ -54,10 +54,10 @@ stress_params<T> params_from(const theory_test::row& r) {
 }  // namespace
 
 // Bound (docs/theory.md): the terms are sums of positive parts, each a product of a one-sided or Gauss form
-// (<= 24 ulps) with 3-5 roundings of the prefactors -> 32 ulps. The band edges carry eps (12 + 2 sqrt(kappa))
-// (test_sliding.cpp) but enter only to second order where the force is continuous at the edges (Coulomb with the
-// chains' own criterion). Where it jumps (slip_law::seed_eq19, an external criterion) an edge error moves sigma by
-// the jump times the error: 48 + 8 sqrt(kappa) ulps for the jumps of these rows (jump/sigma <= ~2).
+// (<= 24 ulps) with 3-5 roundings of the prefactors -> 32 ulps. The band edges carry <= 12 ulps (test_sliding.cpp),
+// which where the force is continuous at the edges (Coulomb with the chains' own criterion) enter only to second
+// order. Where it jumps (slip_law::seed_eq19, an external criterion) an edge error dtheta moves sigma by
+// jump x dtheta: with jump/sigma <= ~2 for these rows, 64 ulps.
 TEST_CASE_TEMPLATE("theory::sigma33: closed form against mpmath quadrature of Eq. (17)", T, float, double, long double) {
   long double worst = 0, worst_coulomb = 0;
   for (const auto& r : theory_test::reference_rows<T>("sigma")) {
@@ -66,7 +66,8 @@ TEST_CASE_TEMPLATE("theory::sigma33: closed form against mpmath quadrature of Eq
     const T ec = onset_strain(p);
     const long double kappa = (e_o > ec && ec > 0) ? (long double)ec / ((long double)e_o - ec) : 0;
     const bool jumps = p.slip == slip_law::seed_eq19 || p.criterion.has_value();
-    const long double tol = 32 + (jumps ? 16 + 8 * std::sqrt(kappa) : 0);
+    const long double tol = jumps ? 64 : 32;
+    (void)kappa;
     const long double err = ulps(sigma33(p, e_o), parse_ref(r.f[17]));
     if (!jumps) worst_coulomb = std::max(worst_coulomb, err);
     CHECK_MESSAGE(err <= tol, "row e_o/e_c = " << double(e_o / ec) << " m " << p.m << " " << r.f[11] << " " << r.f[12]
@@ -155,9 +156,13 @@ TEST_CASE_TEMPLATE("theory::sigma33: below e_c the response is elastic, K q e_o 
     p.m = m;
     const T ec = critical_strain(sliding_contact(p));
     for (T factor : {T(0), T(0.2), T(0.99), T(1)}) {
+      // at factor 1, e_o = e_c rounded to T may lie just above the true e_c: a band of width ~sqrt(eps) may open,
+      // whose effect on sigma (~width^3) is below rounding, so only the value is checked there
       const stress_terms<T> t = sigma33_terms(p, factor * ec);
-      CHECK_FALSE(t.sliding);
-      CHECK(t.tangential_slip == T(0));
+      if (factor < T(1)) {
+        CHECK_FALSE(t.sliding);
+        CHECK(t.tangential_slip == T(0));
+      }
       const long double K = (long double)p.q * p.n_c * p.z_c * p.alpha;  // = 1 exactly
       const long double e_o = T(factor * ec);
       CHECK(ulps(t.total, K * p.q * e_o * (0.2L + 2.0L * m / 15)) <= 8);  // ~6 roundings of positive terms

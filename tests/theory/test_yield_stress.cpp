@@ -92,13 +92,16 @@ TEST_CASE_TEMPLATE("theory::yield_stress: reduces to the printed Eq. (21) and to
     const T e_y = yield_strain(y, phi).strain;
     const T via_sigma = sigma33_elastic(p, e_y);
     CHECK(ulps(via_sigma, (long double)yield_stress(y, phi)) <= 32 + 24 * lnphi);  // two routes, each bounded as above
-    // the seed's reading (chain forces, particle criterion): the full closed form is still elastic at e_y and
-    // leaves the elastic line just above it
+    // the seed's reading (chain forces, particle criterion): the full closed form is elastic up to e_y and leaves
+    // the elastic line just above it (checked just below e_y: e_y rounded to T may lie above the true e_c, and in
+    // this reading sigma jumps there, see docs/theory.md "Levels")
     const stress_params<T> seed = seed_stress_params(y, phi);
     CHECK(onset_strain(seed) == e_y);
-    CHECK(ulps(sigma33(seed, e_y), (long double)yield_stress(y, phi)) <= 32 + 24 * lnphi);
-    CHECK_FALSE(sigma33_terms(seed, e_y).sliding);
+    const T below = e_y * (T(1) - T(8) * std::numeric_limits<T>::epsilon());
+    CHECK_FALSE(sigma33_terms(seed, below).sliding);
+    CHECK(ulps(sigma33(seed, below), (long double)sigma33_elastic(p, below)) <= 8);  // the same elastic sum twice
     CHECK(sigma33_terms(seed, T(1.01) * e_y).sliding);
+    CHECK(sigma33(seed, T(1.01) * e_y) > sigma33_elastic(p, T(1.01) * e_y));  // the jump up of the mixed reading
   }
 }
 

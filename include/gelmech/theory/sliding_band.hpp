@@ -28,6 +28,7 @@ struct onset_roots {
   Real mubar;            ///< mu k_n / k_t (Eq. 13) [-]
   Real a;                ///< mu F0 / (k_t L e_o): coefficient of tan^2 in Eq. (14) [-] (+inf at e_o = 0)
   Real critical_strain;  ///< e_c of Eq. (15) [-]
+  Real excess;           ///< e_o - e_c, formed from the double-word e_c: accurate to an ulp even as e_o -> e_c
   Real discriminant;     ///< 1 - 4 a (mubar + a) = (1 - e_c/e_o)(1 + (e_c/e_o)/(mubar + hypot(mubar,1))^2)
   bool real;             ///< the roots are real: e_o >= e_c and e_o > 0
   Real tan_lo;           ///< small root 2 (mubar + a) / (1 + sqrt(disc)) (Vieta); -> mubar as a -> 0
@@ -47,7 +48,9 @@ onset_roots<Real> sliding_onset_roots(const contact_params<Real>& p, Real e_o) {
   constexpr Real inf = std::numeric_limits<Real>::infinity();
   onset_roots<Real> r{};
   r.mubar = p.mu * p.k_n / p.k_t;
-  r.critical_strain = detail::critical_strain_unchecked(p, r.mubar);
+  const detail::dword<Real> ec = detail::critical_strain_dw(p);
+  r.critical_strain = ec.hi;
+  r.excess = (e_o - ec.hi) - ec.lo;  // e_o - ec.hi is exact near the root (Sterbenz); then one rounding
   r.tan_lo = r.tan_hi = r.cot_hi = nan;
   if (e_o == Real(0)) {  // no displacement: no tangential force, nothing slides
     r.a = (p.mu * p.F0 == Real(0)) ? Real(0) : inf;
@@ -55,15 +58,14 @@ onset_roots<Real> sliding_onset_roots(const contact_params<Real>& p, Real e_o) {
     r.real = false;
     return r;
   }
-  const Real ec = r.critical_strain;
   r.a = p.mu * p.F0 / (p.k_t * p.lever * e_o);
   // disc = 1 - 4a(mubar + a) = -4 (a - a_c)(a + 1/(4 a_c)) with a_c = 1/(2 g), g = mubar + hypot(mubar, 1),
-  // and a = a_c e_c/e_o: disc = (1 - e_c/e_o)(1 + (e_c/e_o)/g^2). The factor (e_o - e_c) is formed by one
-  // subtraction of the inputs' sizes (exact by Sterbenz near the double root), so no 1 - (1 - tiny) cancellation.
+  // and a = a_c e_c/e_o: disc = (1 - e_c/e_o)(1 + (e_c/e_o)/g^2). 1 - e_c/e_o = (e_o - e_c)/e_o with e_o - e_c from
+  // the double-word e_c, so neither the naive 1 - 4a(mubar + a) ~ 1 - (1 - tiny) nor the rounding of e_c cancels.
   const Real g = r.mubar + hypot(r.mubar, Real(1));
-  const Real ratio = ec / e_o;
-  r.discriminant = ((e_o - ec) / e_o) * (Real(1) + ratio / g / g);
-  r.real = (e_o >= ec) && std::isfinite(ec);
+  const Real ratio = ec.hi / e_o;
+  r.discriminant = (r.excess / e_o) * (Real(1) + ratio / g / g);
+  r.real = (r.excess >= Real(0)) && std::isfinite(ec.hi);
   if (!r.real) return r;
   const Real one_plus_root = Real(1) + sqrt(r.discriminant);
   r.tan_lo = Real(2) * (r.mubar + r.a) / one_plus_root;  // Vieta: t_lo t_hi = (mubar + a)/a
@@ -113,7 +115,7 @@ sliding_band<Real> sliding_band_at(const contact_params<Real>& p, Real e_o, band
     b.edge_lo = b.edge_hi = {nan, nan, nan, nan};
     return b;
   }
-  b.sliding = e_o > r.critical_strain;
+  b.sliding = r.excess > Real(0);
   b.theta_lo = atan(r.tan_lo);
   b.chi_lo = atan2(Real(1), r.tan_lo);
   b.edge_lo = detail::angle<Real>::from_tan(r.tan_lo);
