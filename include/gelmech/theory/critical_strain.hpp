@@ -20,13 +20,13 @@ namespace detail {
 /// next term is below eps^2 mubar), which also keeps mubar^2 from overflowing.
 template <class Real>
 dword<Real> critical_strain_dw(const contact_params<Real>& p) {
-  const dword<Real> mubar = div(two_prod(p.mu, p.k_n), dw(p.k_t));
+  const dword<Real> mubar = dw_div(two_prod(p.mu, p.k_n), dw(p.k_t));
   const dword<Real> h = (mubar.hi > Real(1) / std::numeric_limits<Real>::epsilon())
-                            ? add(mubar, dw(Real(0.5) / mubar.hi))
-                            : sqrt(add(mul(mubar, mubar), dw(Real(1))));
-  const dword<Real> g = add(mubar, h);
-  const dword<Real> pre = div(two_prod(Real(2) * p.mu, p.F0), two_prod(p.k_t, p.lever));
-  return mul(pre, g);
+                            ? dw_add(mubar, dw(Real(0.5) / mubar.hi))
+                            : dw_sqrt(dw_add(dw_mul(mubar, mubar), dw(Real(1))));
+  const dword<Real> g = dw_add(mubar, h);
+  const dword<Real> pre = dw_div(two_prod(Real(2) * p.mu, p.F0), two_prod(p.k_t, p.lever));
+  return dw_mul(pre, g);
 }
 }  // namespace detail
 

@@ -3,6 +3,7 @@
 // rounding error in e_c (the factor (e_o - e_c) of the discriminant is then accurate to a few ulps for any kappa).
 // Algorithms: Dekker/Knuth two-sum and fma two-product; Joldes, Muller, Popescu, "Tight and rigorous error bounds for
 // basic building blocks of double-word arithmetic" (ACM TOMS 2017) for the products, quotients and square root.
+// Needs IEEE evaluation of +, -, *: do not compile with -ffast-math (it lets the compiler cancel two_sum's terms).
 #pragma once
 
 #include <cmath>
@@ -37,13 +38,13 @@ dword<Real> two_prod(Real a, Real b) {
 }
 
 template <class Real>
-dword<Real> add(const dword<Real>& x, const dword<Real>& y) {  // relative error <= 3 eps^2 (x, y same sign)
+dword<Real> dw_add(const dword<Real>& x, const dword<Real>& y) {  // relative error <= 3 eps^2 (x, y same sign)
   const dword<Real> s = two_sum(x.hi, y.hi);
   return fast_two_sum(s.hi, s.lo + (x.lo + y.lo));
 }
 
 template <class Real>
-dword<Real> mul(const dword<Real>& x, const dword<Real>& y) {  // relative error <= 5 eps^2
+dword<Real> dw_mul(const dword<Real>& x, const dword<Real>& y) {  // relative error <= 5 eps^2
   using std::fma;
   const dword<Real> p = two_prod(x.hi, y.hi);
   const Real t = fma(x.hi, y.lo, x.lo * y.hi);
@@ -51,15 +52,15 @@ dword<Real> mul(const dword<Real>& x, const dword<Real>& y) {  // relative error
 }
 
 template <class Real>
-dword<Real> div(const dword<Real>& x, const dword<Real>& y) {  // relative error <= 10 eps^2
+dword<Real> dw_div(const dword<Real>& x, const dword<Real>& y) {  // relative error <= 10 eps^2
   const Real q1 = x.hi / y.hi;
-  const dword<Real> yq = mul(y, dword<Real>{q1, Real(0)});
-  const dword<Real> r = add(x, dword<Real>{-yq.hi, -yq.lo});  // x - y q1: the cancellation is the point
+  const dword<Real> yq = dw_mul(y, dword<Real>{q1, Real(0)});
+  const dword<Real> r = dw_add(x, dword<Real>{-yq.hi, -yq.lo});  // x - y q1: the cancellation is the point
   return fast_two_sum(q1, r.hi / y.hi);
 }
 
 template <class Real>
-dword<Real> sqrt(const dword<Real>& x) {  // one Newton step from the Real root: relative error ~ 4 eps^2
+dword<Real> dw_sqrt(const dword<Real>& x) {  // one Newton step from the Real root: relative error ~ 4 eps^2
   using std::sqrt;
   const Real s = sqrt(x.hi);
   const dword<Real> s2 = two_prod(s, s);
