@@ -22,7 +22,7 @@ namespace th = gelmech::theory;
 namespace {
 
 struct options {
-  std::vector<double> F0{0.005};  // F0/(k_n D), Table I: 0.005 and 0.025
+  std::vector<double> F0{0.005, 0.025};  // F0/(k_n D), Table I: 0.005 and 0.025
   double kt_kn = 1, mu = 0.5, mu_r = 0.5, kr_ratio = 1;
   int m = 2;
   double d = 3, d_f = 2.3, d_1 = 1.6, c_q = 1, c_N = 1, c_kn = 1, c_kt = 1, z = 4;

@@ -3,4 +3,5 @@
 
 #include "gelmech/contact.hpp"
 #include "gelmech/core.hpp"
+#include "gelmech/dem.hpp"
 #include "gelmech/theory.hpp"
