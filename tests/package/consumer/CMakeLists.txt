@@ -8,6 +8,6 @@ else()
   find_package(gelmech 0.1 REQUIRED CONFIG)
 endif()
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE gelmech::gelmech)
+target_link_libraries(consumer PRIVATE gelmech::dem)  # the umbrella header includes the DEM kernel
 enable_testing()
 add_test(NAME consumer COMMAND consumer)
