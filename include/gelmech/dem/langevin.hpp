@@ -1,12 +1,13 @@
 // Brownian motion: a Langevin thermostat on translation and (optionally) rotation of the free particles,
 //   F += -(m/tau) v + sqrt(2 m kT / (tau dt)) xi,      T += -(I/tau) omega + sqrt(2 I kT / (tau dt)) xi',
-// with unit-variance noise xi from Philox keyed by (seed, step, particle id): the same trajectory at any thread
+// with unit-variance noise xi from Philox2x64-10 keyed by (seed, step, particle id): the same trajectory at any thread
 // count. The default noise is uniform, sqrt(12)(u - 1/2), as LAMMPS' fix langevin (cheaper than Gaussian and
 // equivalent for the thermostat: only the variance per step matters); Gaussian (Box-Muller) is an option.
 // The seed sets kT by V/V0 = 0.6 with V = sqrt(kT/m), i.e. kT = (0.6 V0)^2 m.
 #pragma once
 
 #include <cmath>
+#include <array>
 #include <cstdint>
 
 #include <boost/math/constants/constants.hpp>
@@ -55,11 +56,11 @@ struct langevin {
   /// are the particle's mass and moment of inertia; v, w, f, t point at its 3-vectors.
   void apply(std::uint64_t id, Real m, Real inertia, Real sqrt_m, Real sqrt_inertia, const Real* v, const Real* w,
              Real* f, Real* t) const noexcept {
-    const auto u = detail::uniform8<Real>(p_.seed, step_, id, 0);
-    Real xi[6];
+    std::array<Real, 6> xi;
     if (p_.noise == noise_kind::uniform) {
-      for (int k = 0; k < 6; ++k) xi[k] = u[k] - Real(0.5);
+      xi = detail::centred_uniform6<Real>(p_.seed, step_, id);
     } else {
+      const auto u = detail::uniform6<Real>(p_.seed, step_, id);
       const Real two_pi = boost::math::constants::two_pi<Real>();
       for (int k = 0; k < 3; ++k) {
         const Real r = std::sqrt(-2 * std::log(u[2 * k]));

@@ -29,8 +29,10 @@ template <class Real>
 inline void rotate_into_plane(vec3<Real>& h, const vec3<Real>& n) noexcept {
   const Real old2 = h.squaredNorm();
   if (old2 == Real(0)) return;
-  h = tangent_part(h, n);
-  const Real new2 = h.squaredNorm();
+  const Real hn = h.dot(n);
+  h -= hn * n;
+  // |h - (h.n) n|^2 = |h|^2 - (h.n)^2 for unit n; h is nearly tangent (it was last step), so no cancellation.
+  const Real new2 = old2 - hn * hn;
   if (new2 > Real(0)) h *= std::sqrt(old2 / new2);
 }
 

@@ -1,32 +1,42 @@
-// Counter-based noise: Random123's Philox4x64-10 keyed by the run's seed, with the counter (step, particle id,
-// stream). The numbers a particle gets depend only on (seed, step, id), never on thread count or storage order.
+// Counter-based noise: Random123's Philox2x64-10 keyed by the run's seed, with the counter (step, particle id).
+// The numbers a particle gets depend only on (seed, step, id), never on thread count or storage order.
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 
 #include <Random123/philox.h>
 
 namespace gelmech::dem::detail {
 
-/// Eight uniform numbers in (0, 1) for (seed, step, id, stream): one Philox4x64-10 call, each 64-bit word split
-/// into two 32-bit halves, u = (h + 1/2) 2^-32 (never 0 or 1, safe for logarithms).
+/// Six centred uniform numbers in (-1/2, 1/2) for (seed, step, id): one Philox2x64-10 call (128 random bits,
+/// Crush-resistant per Random123's authors), cut into six 21-bit fields, xi = (k + 1/2) 2^-21 - 1/2 with k the
+/// field's integer value: exactly symmetric about 0 and with variance (1 - 4^-21)/12, i.e. 1/12 to 2e-13.
+/// (A 21-bit uniform is far finer than any thermostat needs; one call per particle halves the cost of the
+/// four-word generator.)
 template <class Real>
-inline std::array<Real, 8> uniform8(std::uint64_t seed, std::uint64_t step, std::uint64_t id,
-                                    std::uint64_t stream) noexcept {
-  using rng_t = r123::Philox4x64;
-  const rng_t::ctr_type ctr = {{step, id, stream, 0x67656c6d65636831ULL}};  // last word: "gelmech1"
-  const rng_t::key_type key = {{seed, 0x9e3779b97f4a7c15ULL}};
+inline std::array<Real, 6> centred_uniform6(std::uint64_t seed, std::uint64_t step, std::uint64_t id) noexcept {
+  using rng_t = r123::Philox2x64;
+  const rng_t::ctr_type ctr = {{step, id}};
+  const rng_t::key_type key = {{seed ^ 0x67656c6d65636831ULL}};  // "gelmech1"
   const rng_t::ctr_type r = rng_t()(ctr, key);
-  std::array<Real, 8> u{};
-  constexpr double scale = 1.0 / 4294967296.0;  // 2^-32
-  for (int k = 0; k < 4; ++k) {
-    const std::uint64_t w = r.v[k];
-    u[2 * k] = static_cast<Real>((static_cast<double>(w & 0xffffffffULL) + 0.5) * scale);
-    u[2 * k + 1] = static_cast<Real>((static_cast<double>(w >> 32) + 0.5) * scale);
-  }
+  constexpr std::uint64_t mask = (std::uint64_t(1) << 21) - 1;
+  constexpr double scale = 1.0 / double(std::uint64_t(1) << 21);
+  const std::uint64_t w0 = r.v[0], w1 = r.v[1];
+  const std::uint64_t k[6] = {w0 & mask, (w0 >> 21) & mask, (w0 >> 42) & mask,
+                              w1 & mask, (w1 >> 21) & mask, (w1 >> 42) & mask};
+  std::array<Real, 6> u{};
+  for (int i = 0; i < 6; ++i) u[i] = static_cast<Real>((static_cast<double>(k[i]) + 0.5) * scale - 0.5);
   return u;
+}
+
+/// Six uniforms in (0, 1) (for Box-Muller): the same fields plus 1/2.
+template <class Real>
+inline std::array<Real, 6> uniform6(std::uint64_t seed, std::uint64_t step, std::uint64_t id) noexcept {
+  auto u = centred_uniform6<double>(seed, step, id);
+  std::array<Real, 6> v{};
+  for (int i = 0; i < 6; ++i) v[i] = static_cast<Real>(u[i] + 0.5);
+  return v;
 }
 
 }  // namespace gelmech::dem::detail
