@@ -24,6 +24,7 @@ pair_state<Real> equal_pair(Real delta, const vec3<Real>& v_rel = vec3<Real>::Ze
   s.delta = delta;
   s.radius_i = s.radius_j = Real(0.5);
   s.m_eff = Real(0.5);
+  s.r_eff = Real(0.25);
   s.v_rel = v_rel;
   s.omega_i = w_i;
   s.omega_j = w_j;

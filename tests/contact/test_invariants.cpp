@@ -27,6 +27,7 @@ pair_state<Real> scripted(int k) {
   s.r = s.radius_i + s.radius_j - s.delta;
   s.rsq = s.r * s.r;
   s.m_eff = Real(0.4);
+  s.r_eff = s.radius_i * s.radius_j / (s.radius_i + s.radius_j);
   s.v_rel = vec3<Real>(Real(-0.01) * std::cos(Real(0.1) * Real(k)), Real(0.05), Real(-0.02));
   s.omega_i = vec3<Real>(Real(0.1), Real(-0.05), Real(0.2) * std::sin(Real(0.05) * Real(k)));
   s.omega_j = vec3<Real>(Real(-0.03), Real(0.07), Real(0.01));

@@ -93,6 +93,7 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
       s.radius_i = a.radius;
       s.radius_j = b.radius;
       s.m_eff = m_eff;
+      s.r_eff = a.radius * b.radius / (a.radius + b.radius);
       const Real k_r = Law::rolling_type::stiffness(c.rolling, s);
       pm.Kr += k_r * gr.transpose() * gr;
     }

@@ -22,6 +22,7 @@ struct pair_state {
   Real radius_i;       ///< sphere radius of i [D]
   Real radius_j;       ///< sphere radius of j [D]
   Real m_eff;          ///< effective mass m_i m_j/(m_i + m_j) [m]
+  Real r_eff;          ///< effective radius R_i R_j/(R_i + R_j) [D] (the kernel caches it per pair)
   vec3<Real> v_rel;    ///< v_i - v_j [D/t]
   vec3<Real> omega_i;  ///< angular velocity of i [1/t]
   vec3<Real> omega_j;  ///< angular velocity of j [1/t]

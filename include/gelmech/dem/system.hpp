@@ -164,6 +164,7 @@ class system {
     if constexpr (two_sided) history_j_.assign(e * history_size, Real(0));
     active_.assign(e, 0);
     jbuf_.assign(e * 6, Real(0));
+    cache_pair_constants();
     transfer_history();
     old_ids_ = p_.id;
     x_build_ = p_.x;
@@ -181,7 +182,7 @@ class system {
         if (!active_[e]) continue;
         const std::size_t j = nl_.partner[e];
         contact::pair_state<Real> s;
-        if (!geometry(i, j, nl_.shift[e], s)) continue;
+        if (!geometry(make_view(), i, j, nl_.shift[e], e, s)) continue;
         const vec3 force(-jbuf_[6 * e], -jbuf_[6 * e + 1], -jbuf_[6 * e + 2]);
         f(i, j, s, force, history_.data() + e * history_size);
       }
@@ -247,6 +248,7 @@ class system {
   neighbor_list<Real> nl_;
   std::vector<Real> history_;       // entries x history_size
   std::vector<std::uint8_t> active_;  // entry in contact at the last force evaluation
+  std::vector<Real> pair_meff_, pair_reff_;  // per entry: m_eff and R_eff
   std::vector<Real> jbuf_;          // entries x 6: force and torque on the partner (second particle)
   std::vector<Real> x_build_;       // positions at the last build
   neighbor_list<Real> old_nl_;       // the list before the last rebuild, for the history transfer
@@ -440,10 +442,21 @@ class system {
   view make_view() const noexcept { return {p_.x.data(), p_.v.data(), p_.omega.data(), p_.radius.data(), p_.mass.data()}; }
 
   // Contact geometry of entry (i, j, shift); false when the spheres do not overlap.
-  bool geometry(std::size_t i, std::size_t j, std::uint8_t shift, contact::pair_state<Real>& s) const noexcept {
-    return geometry(make_view(), i, j, shift, s);
+  // Pair constants cached per entry at each rebuild: m_eff and R_eff need a division each, and masses and radii
+  // do not change between rebuilds (the engines form the same expressions every step: identical values).
+  void cache_pair_constants() {
+    const std::size_t e_n = nl_.entries();
+    pair_meff_.resize(e_n);
+    pair_reff_.resize(e_n);
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e) {
+        const std::size_t j = nl_.partner[e];
+        const Real mi = p_.mass[i], mj = p_.mass[j], ri = p_.radius[i], rj = p_.radius[j];
+        pair_meff_[e] = mi * mj / (mi + mj);
+        pair_reff_[e] = ri * rj / (ri + rj);
+      }
   }
-  bool geometry(const view& q, std::size_t i, std::size_t j, std::uint8_t shift,
+  bool geometry(const view& q, std::size_t i, std::size_t j, std::uint8_t shift, std::size_t e,
                 contact::pair_state<Real>& s) const noexcept {
     const Real* xi = q.x + 3 * i;
     const Real* xj = q.x + 3 * j;
@@ -462,8 +475,8 @@ class system {
     s.delta = radsum - r;
     s.radius_i = q.rad[i];
     s.radius_j = q.rad[j];
-    const Real mi = q.mass[i], mj = q.mass[j];
-    s.m_eff = mi * mj / (mi + mj);
+    s.m_eff = pair_meff_[e];
+    s.r_eff = pair_reff_[e];
     const Real* vi = q.v + 3 * i;
     const Real* vj = q.v + 3 * j;
     s.v_rel = vec3(vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]);
@@ -543,7 +556,7 @@ class system {
         contact::pair_state<Real> s;
         Real* hist = hist0 + std::size_t(e) * history_size;
         Real* jb = jbuf + 6 * std::size_t(e);
-        if (!geometry(q, i, j, shift[e], s)) {
+        if (!geometry(q, i, j, shift[e], e, s)) {
           if (active[e]) {  // contact opened: history and partner-side forces reset
             if constexpr (Update) {
               for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
@@ -566,7 +579,7 @@ class system {
           if (shift[e] != no_shift) {  // the partner evaluates its own copy of the pair
             Real* hist_j = history_j_.data() + std::size_t(e) * history_size;
             contact::pair_state<Real> sj;
-            if (geometry(q, j, i, static_cast<std::uint8_t>(26 - shift[e]), sj)) {
+            if (geometry(q, j, i, static_cast<std::uint8_t>(26 - shift[e]), e, sj)) {
               contact::force_torque<Real> oj;
               Law::template apply<Update>(coeffs_, sj, hist_j, oj);
               for (int k = 0; k < 3; ++k) {

@@ -33,7 +33,14 @@ inline void rotate_into_plane(vec3<Real>& h, const vec3<Real>& n) noexcept {
   h -= hn * n;
   // |h - (h.n) n|^2 = |h|^2 - (h.n)^2 for unit n; h is nearly tangent (it was last step), so no cancellation.
   const Real new2 = old2 - hn * hn;
-  if (new2 > Real(0)) h *= std::sqrt(old2 / new2);
+  if (!(new2 > Real(0))) return;
+  // Restore the length: scale = sqrt(old2/new2) = (1 - x)^(-1/2), x = (h.n)^2/|h|^2. A contact turns by a tiny
+  // angle per step, so x is tiny: the series 1 + x/2 + 3x^2/8 + 5x^3/16 (next term 35x^4/128 < eps/4 for
+  // x < 1e-4) replaces the square root.
+  const Real x = hn * hn / old2;
+  const Real scale = x < Real(1e-4) ? Real(1) + x * (Real(0.5) + x * (Real(0.375) + x * Real(0.3125)))
+                                    : std::sqrt(old2 / new2);
+  h *= scale;
 }
 
 /// LAMMPS' frame update: project onto the tangent plane and restore the length, only if |h.n| k > 1e-10 f_crit

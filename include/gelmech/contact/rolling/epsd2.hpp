@@ -37,7 +37,7 @@ struct epsd2 {
   }
   /// The rolling lever: 2 R_eff in the seed convention (D/2 for equal spheres), R_eff in LIGGGHTS'.
   static Real lever(const pair_state<Real>& s) noexcept {
-    return Real(Convention::rolling_lever_per_reff) * s.radius_i * s.radius_j / (s.radius_i + s.radius_j);
+    return Real(Convention::rolling_lever_per_reff) * s.r_eff;
   }
   /// Rolling stiffness k_r = k_t lever^2 [force length / rad].
   static Real stiffness(const coeffs& c, const pair_state<Real>& s) noexcept {

@@ -37,7 +37,7 @@ struct sds {
   template <bool Update = true>
   static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
                     force_torque<Real>& out) noexcept {
-    const Real reff = s.radius_i * s.radius_j / (s.radius_i + s.radius_j);
+    const Real reff = s.r_eff;
     const vec3<Real> vr = reff * (s.omega_i - s.omega_j).cross(s.n);
     const Real f_crit = c.mu_R * cap;
     vec3<Real> xi = Eigen::Map<const vec3<Real>>(history);
@@ -72,7 +72,7 @@ struct sds {
   }
   /// Equivalent torsional stiffness k_R R_eff^2 (torque per radian of relative rolling rotation).
   static Real stiffness(const coeffs& c, const pair_state<Real>& s) noexcept {
-    const Real reff = s.radius_i * s.radius_j / (s.radius_i + s.radius_j);
+    const Real reff = s.r_eff;
     return c.k_R * reff * reff;
   }
   static Real energy(const coeffs& c, const pair_state<Real>&, const Real* history) noexcept {

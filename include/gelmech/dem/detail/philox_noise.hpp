@@ -25,8 +25,12 @@ inline std::array<Real, 6> centred_uniform6(std::uint64_t seed, std::uint64_t st
   const std::uint64_t w0 = r.v[0], w1 = r.v[1];
   const std::uint64_t k[6] = {w0 & mask, (w0 >> 21) & mask, (w0 >> 42) & mask,
                               w1 & mask, (w1 >> 21) & mask, (w1 >> 42) & mask};
+  // (k + 1/2) 2^-21 - 1/2 = k 2^-21 + (2^-22 - 1/2): both terms are multiples of 2^-22 below 1, so the sum is
+  // exact; k < 2^21 converts from a signed integer in one instruction.
+  constexpr double offset = 0.5 * scale - 0.5;
   std::array<Real, 6> u{};
-  for (int i = 0; i < 6; ++i) u[i] = static_cast<Real>((static_cast<double>(k[i]) + 0.5) * scale - 0.5);
+  for (int i = 0; i < 6; ++i)
+    u[i] = static_cast<Real>(static_cast<double>(static_cast<std::int64_t>(k[i])) * scale + offset);
   return u;
 }
 
