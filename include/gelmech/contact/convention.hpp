@@ -37,6 +37,14 @@ struct seed_convention {
   static constexpr const char* name = "seed";
 };
 
+/// The seed's model with LIGGGHTS' epsd2 rolling lever: k_r = k_t R_eff^2 and cap mu_r R_eff k_n delta (a quarter of
+/// the seed's Eq. 3 stiffness and half its Eq. 4 cap for equal spheres). Everything else as seed_convention. This is
+/// what the seed's runs used if LIGGGHTS' epsd2 was taken as is; the consolidation study compares both.
+struct seed_reff_rolling_convention : seed_convention {
+  static constexpr int rolling_lever_per_reff = 1;
+  static constexpr const char* name = "seed-reff-rolling";
+};
+
 /// LIGGGHTS 3.8.0 `gran model hooke/stiffness tangential history rolling_friction epsd2`.
 struct liggghts_convention {
   static constexpr cap_normal_force cap = cap_normal_force::elastic_damping_abs;

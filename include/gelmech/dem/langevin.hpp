@@ -25,6 +25,37 @@ struct no_thermostat {
 
 enum class noise_kind { uniform, gaussian };
 
+/// Viscous drag on the free particles, F -= (m/tau) v and T -= (I/tau) omega: the Langevin thermostat without its
+/// noise (a quiescent solvent). Used where a run needs dissipation but no Brownian motion, e.g. to reach static
+/// equilibrium in a mechanical test; compiles no random-number code.
+template <class Real>
+struct drag {
+  static constexpr bool present = true;
+  struct params {
+    Real damp;               ///< damping time tau [t]
+    bool rotational = true;  ///< damp the angular velocities too
+  };
+  explicit drag(const params& p) : p_(p) { require_positive("gelmech::dem::drag", "damp", p.damp); }
+  const params& parameters() const noexcept { return p_; }
+  void set_damp(Real damp) {
+    require_positive("gelmech::dem::drag::set_damp", "damp", damp);
+    p_.damp = damp;
+  }
+  void begin_step(Real, std::uint64_t) noexcept { inv_damp_ = 1 / p_.damp; }
+  void apply(std::uint64_t, Real m, Real inertia, Real, Real, const Real* v, const Real* w, Real* f,
+             Real* t) const noexcept {
+    for (int k = 0; k < 3; ++k) f[k] -= m * inv_damp_ * v[k];
+    if (p_.rotational)
+      for (int k = 0; k < 3; ++k) t[k] -= inertia * inv_damp_ * w[k];
+  }
+
+ private:
+  params p_;
+  Real inv_damp_ = 0;
+};
+
+
+
 template <class Real>
 struct langevin {
   static constexpr bool present = true;
@@ -44,6 +75,17 @@ struct langevin {
 
   const params& parameters() const noexcept { return p_; }
 
+  /// Changes the temperature between runs (kT = 0 leaves the drag -m v/tau: a quiescent solvent).
+  void set_kT(Real kT) {
+    require_nonnegative("gelmech::dem::langevin::set_kT", "kT", kT);
+    p_.kT = kT;
+  }
+  /// Changes the damping time tau between runs.
+  void set_damp(Real damp) {
+    require_positive("gelmech::dem::langevin::set_damp", "damp", damp);
+    p_.damp = damp;
+  }
+
   /// Prepares per-step constants; call once per time step before apply().
   void begin_step(Real dt, std::uint64_t step) noexcept {
     step_ = step;
@@ -56,6 +98,13 @@ struct langevin {
   /// are the particle's mass and moment of inertia; v, w, f, t point at its 3-vectors.
   void apply(std::uint64_t id, Real m, Real inertia, Real sqrt_m, Real sqrt_inertia, const Real* v, const Real* w,
              Real* f, Real* t) const noexcept {
+    const Real drag = m * inv_damp_;
+    if (!(amp_ > Real(0))) {  // kT = 0: the drag of a quiescent solvent, no noise drawn
+      for (int k = 0; k < 3; ++k) f[k] -= drag * v[k];
+      if (p_.rotational)
+        for (int k = 0; k < 3; ++k) t[k] -= inertia * inv_damp_ * w[k];
+      return;
+    }
     std::array<Real, 6> xi;
     if (p_.noise == noise_kind::uniform) {
       xi = detail::centred_uniform6<Real>(p_.seed, step_, id);
@@ -68,7 +117,7 @@ struct langevin {
         xi[2 * k + 1] = r * std::sin(two_pi * u[2 * k + 1]);
       }
     }
-    const Real gf = amp_ * sqrt_m, drag = m * inv_damp_;
+    const Real gf = amp_ * sqrt_m;
     for (int k = 0; k < 3; ++k) f[k] += gf * xi[k] - drag * v[k];
     if (p_.rotational) {
       const Real gt = amp_ * sqrt_inertia, rdrag = inertia * inv_damp_;

@@ -239,6 +239,68 @@ class system {
     return r;
   }
 
+  // ---- checkpoints ----------------------------------------------------------------------------------------
+
+  /// One contact's history keyed by its particles' ids (id_i < id_j, as the list orients pairs). In LAMMPS mode a
+  /// pair through the periodic boundary carries the partner side's history too.
+  struct contact_record {
+    std::int64_t id_i = 0, id_j = 0;
+    std::array<Real, history_size> history{};
+    std::array<Real, two_sided ? history_size : 0> history_j{};
+  };
+
+  /// The histories of all contacts open at the last force evaluation (with step_count() and state(), the whole
+  /// run state: the neighbour list is derived data).
+  std::vector<contact_record> contact_records() const {
+    std::vector<contact_record> out;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e) {
+        if (!active_[e]) continue;
+        contact_record r;
+        r.id_i = p_.id[i];
+        r.id_j = p_.id[nl_.partner[e]];
+        for (std::size_t h = 0; h < history_size; ++h) r.history[h] = history_[e * history_size + h];
+        if constexpr (two_sided) {
+          if (nl_.shift[e] != no_shift)
+            for (std::size_t h = 0; h < history_size; ++h) r.history_j[h] = history_j_[e * history_size + h];
+        }
+        out.push_back(r);
+      }
+    return out;
+  }
+
+  /// Continues a saved run: a system constructed from the saved particles (positions, velocities, spins,
+  /// images) takes the saved step count (which keys the thermostat noise) and contact histories, and re-derives
+  /// its forces from that state (the engines' setup at the start of a run). Prescribed particles continue from
+  /// their current positions. Throws gelmech::invalid_argument for a record whose particles are not neighbours.
+  void restore(std::uint64_t step, const std::vector<contact_record>& records) {
+    constexpr const char* where = "gelmech::dem::system::restore";
+    step_ = step;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      for (int k = 0; k < 3; ++k) x0_[3 * i + k] = p_.x[3 * i + k];
+      step0_[i] = step;
+    }
+    std::fill(history_.begin(), history_.end(), Real(0));
+    if constexpr (two_sided) std::fill(history_j_.begin(), history_j_.end(), Real(0));
+    std::fill(active_.begin(), active_.end(), std::uint8_t(0));
+    for (const auto& r : records) {
+      const std::size_t a = index_of(r.id_i), b = index_of(r.id_j);
+      std::size_t found = nl_.entries();
+      for (std::uint32_t e = nl_.offsets[a]; e < nl_.offsets[a + 1] && found == nl_.entries(); ++e)
+        if (nl_.partner[e] == b) found = e;
+      for (std::uint32_t e = nl_.offsets[b]; e < nl_.offsets[b + 1] && found == nl_.entries(); ++e)
+        if (nl_.partner[e] == a) found = e;
+      if (found == nl_.entries())
+        throw_invalid_argument(where, "contact record id_j", r.id_j,
+                               ("is not a neighbour of particle " + std::to_string(r.id_i)).c_str());
+      active_[found] = 1;
+      for (std::size_t h = 0; h < history_size; ++h) history_[found * history_size + h] = r.history[h];
+      if constexpr (two_sided)
+        for (std::size_t h = 0; h < history_size; ++h) history_j_[found * history_size + h] = r.history_j[h];
+    }
+    setup();
+  }
+
  private:
   particles<Real> p_;
   box<Real> box_;
