@@ -5,11 +5,16 @@
 // energies of a DEM system. See docs/analysis.md for the definitions and the choices where the seed is silent.
 #pragma once
 
+#include "gelmech/analysis/contact_number_distribution.hpp"
+#include "gelmech/analysis/correlation_length.hpp"
 #include "gelmech/analysis/decompression_yield.hpp"
 #include "gelmech/analysis/elastic_modulus.hpp"
 #include "gelmech/analysis/estimate.hpp"
+#include "gelmech/analysis/fractal_dimension.hpp"
 #include "gelmech/analysis/gelation.hpp"
 #include "gelmech/analysis/linear_fit.hpp"
 #include "gelmech/analysis/loading_curve.hpp"
 #include "gelmech/analysis/offset_yield.hpp"
+#include "gelmech/analysis/power_laws.hpp"
+#include "gelmech/analysis/region.hpp"
 #include "gelmech/analysis/residual_strain.hpp"

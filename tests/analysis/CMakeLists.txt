@@ -1,5 +1,5 @@
 # analysis module tests: every measurement on inputs with a known answer (closed forms, Boost.Math roots of
-# analytic curves, statistics of synthetic noise).
+# analytic curves, statistics of synthetic noise, Poisson points, a Vicsek fractal).
 gelmech_add_test(analysis
-  SOURCES test_stress_strain.cpp test_gelation.cpp
+  SOURCES test_stress_strain.cpp test_gelation.cpp test_structure.cpp test_power_laws.cpp
   LABELS analysis)
