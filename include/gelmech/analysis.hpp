@@ -5,6 +5,7 @@
 // energies of a DEM system. See docs/analysis.md for the definitions and the choices where the seed is silent.
 #pragma once
 
+#include "gelmech/analysis/contact_energies.hpp"
 #include "gelmech/analysis/contact_number_distribution.hpp"
 #include "gelmech/analysis/correlation_length.hpp"
 #include "gelmech/analysis/decompression_yield.hpp"
@@ -13,6 +14,7 @@
 #include "gelmech/analysis/fractal_dimension.hpp"
 #include "gelmech/analysis/gelation.hpp"
 #include "gelmech/analysis/linear_fit.hpp"
+#include "gelmech/analysis/load_bearing.hpp"
 #include "gelmech/analysis/loading_curve.hpp"
 #include "gelmech/analysis/offset_yield.hpp"
 #include "gelmech/analysis/power_laws.hpp"
