@@ -1,6 +1,7 @@
 // gelmech umbrella header: includes every module header.
 #pragma once
 
+#include "gelmech/analysis.hpp"
 #include "gelmech/contact.hpp"
 #include "gelmech/core.hpp"
 #include "gelmech/dem.hpp"
