@@ -26,6 +26,7 @@ include(GNUInstallDirs)
 #   gelmech::gelmech  headers + Eigen + Boost.Math (contact laws, theory, Boost.Math quadrature)
 #   gelmech::gsl      + GSL, for the GSL quadrature backend of the theory module
 #   gelmech::dem      + OpenMP (if found) and Random123, for the DEM kernel
+#   gelmech::protocol + nlohmann_json, for the consolidation experiment
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED)          # Boost.Math and Boost.Multiprecision are header-only
 find_package(GSL)
@@ -62,6 +63,19 @@ if(OpenMP_CXX_FOUND)
 endif()
 set_target_properties(gelmech_dem PROPERTIES EXPORT_NAME dem)
 list(APPEND GELMECH_EXPORTED_TARGETS gelmech_dem)
+
+# gelmech::protocol: the consolidation experiment (gelmech::dem + nlohmann_json for scene files and results).
+find_package(nlohmann_json 3.2 QUIET)
+if(nlohmann_json_FOUND)
+  add_library(gelmech_protocol INTERFACE)
+  add_library(gelmech::protocol ALIAS gelmech_protocol)
+  target_link_libraries(gelmech_protocol INTERFACE gelmech_dem nlohmann_json::nlohmann_json)
+  set_target_properties(gelmech_protocol PROPERTIES EXPORT_NAME protocol)
+  list(APPEND GELMECH_EXPORTED_TARGETS gelmech_protocol)
+else()
+  message(STATUS "gelmech: nlohmann_json not found: gelmech::protocol (the consolidation experiment) is not built "
+                 "(Debian: apt-get install nlohmann-json3-dev)")
+endif()
 
 if(GELMECH_BUILD_TESTS)
   enable_testing()

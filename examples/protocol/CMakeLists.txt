@@ -1,0 +1,22 @@
+# The consolidation experiment's program (the README's main job).
+if(NOT TARGET gelmech::protocol)
+  return()
+endif()
+add_executable(gelmech-consolidate consolidate.cpp run_seed.cpp run_reff.cpp run_none.cpp)
+target_link_libraries(gelmech-consolidate PRIVATE gelmech::protocol CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(gelmech-consolidate PRIVATE Threads::Threads)
+# The figure script, found from the build tree; --plot-script overrides it.
+target_compile_definitions(gelmech-consolidate PRIVATE
+  GELMECH_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_results.py")
+
+# Smoke test: a tiny scene through the whole protocol, results folder written.
+add_test(NAME examples/consolidate_tiny
+  COMMAND gelmech-consolidate --set n=300 --set "phi_targets=[0.2,0.3]" --set max_test_strain=0.01
+          --set probe_every=5 --F0 0.025 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/tiny_results)
+set_tests_properties(examples/consolidate_tiny PROPERTIES PASS_REGULAR_EXPRESSION "results:" TIMEOUT 300)
+add_test(NAME examples/consolidate_bad_parameter COMMAND gelmech-consolidate --set mu=-1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(examples/consolidate_bad_parameter PROPERTIES PASS_REGULAR_EXPRESSION "mu = -1" TIMEOUT 30)
+add_test(NAME examples/consolidate_resume
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/resume)
+set_tests_properties(examples/consolidate_resume PROPERTIES PASS_REGULAR_EXPRESSION "identical" TIMEOUT 600)

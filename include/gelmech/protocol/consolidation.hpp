@@ -1,0 +1,501 @@
+// The seed's consolidation protocol (SIMULATION PROCEDURE), step by step, on the DEM kernel:
+//   1. flocculation under Brownian motion while the walls close at constant speed V0 (both walls, eps_dot = 2V0/H);
+//   2. at each target phi: the walls stop and move freely (rigid layers with drag) until the wall stress is
+//      negligible; then the gap is compressed in increments (O(1e-3)) and held, each to static equilibrium (top and
+//      bottom wall stresses equal to equilibrium_rtol and constant over a window); after every probe_every
+//      increments a copy of the network is decompressed stepwise to find the strain it keeps at zero stress
+//      (a strain is fully recovered when that residual is below recovery_tolerance);
+//   3. loading continues beyond the offset yield strain, then the walls close at V0 to the next target phi.
+// The run produces raw measurements (stress-strain points, probes, contact numbers, positions, per-contact elastic
+// energies before and after the first increment); gelmech::analysis turns them into moduli, yield points,
+// correlation lengths and load-bearing fractions. Checkpoints are taken between target phis; a checkpoint is a
+// round trip through the saved state in the uninterrupted run too, so a resumed run is bitwise the same.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "gelmech/contact.hpp"
+#include "gelmech/core/error.hpp"
+#include "gelmech/dem/langevin.hpp"
+#include "gelmech/dem/system.hpp"
+#include "gelmech/protocol/build.hpp"
+#include "gelmech/protocol/scene.hpp"
+
+namespace gelmech::protocol {
+
+// ---- the laws a scene compiles ---------------------------------------------------------------------------------
+
+/// Hooke + F0 + viscous normal damping + Cundall-Strack (cap on k_n delta) + epsd2 with the lever of Convention.
+template <class Convention>
+using consolidation_law =
+    contact::law<contact::normal::hooke<double>, contact::cohesion::constant<double>,
+                 contact::damping::viscous<double>, contact::tangential::cundall_strack<double, Convention>,
+                 contact::rolling::epsd2<double, Convention>>;
+/// The same without rolling resistance: no rolling history, no rolling code.
+using consolidation_law_no_rolling =
+    contact::law<contact::normal::hooke<double>, contact::cohesion::constant<double>,
+                 contact::damping::viscous<double>,
+                 contact::tangential::cundall_strack<double, contact::seed_convention>>;
+
+template <class Law>
+typename Law::params law_params(const scene& sc) {
+  typename Law::params p;
+  p.normal = {1.0};
+  p.cohesion = {sc.F0};
+  // gamma_n from the restitution of a binary collision of two free spheres (m_eff = m/2).
+  p.damping = {contact::damping::gamma_n_for_restitution(sc.restitution, 1.0, 0.5), 0.0};
+  p.tangential = {sc.kt, sc.mu};
+  if constexpr (Law::rolling_type::present) p.rolling = {sc.mu_r};
+  return p;
+}
+
+// ---- measurements ----------------------------------------------------------------------------------------------
+
+/// One held state: strain of the gap relative to the relaxed gap, both wall stresses, hold length.
+struct stress_point {
+  double strain = 0;        ///< (H_ref - H) / H_ref
+  double sigma_top = 0;     ///< F_z(top wall) / L^2 [k_n / D], compression > 0
+  double sigma_bottom = 0;  ///< -F_z(bottom wall) / L^2
+  std::uint64_t hold_steps = 0;
+  bool converged = false;   ///< the equilibrium criterion held within max_hold_steps
+  double sigma() const noexcept { return 0.5 * (sigma_top + sigma_bottom); }
+};
+
+/// A decompression probe from a loaded state.
+struct probe {
+  double from_strain = 0;
+  std::vector<stress_point> unloading;  ///< first point: the loaded state itself
+  double residual_strain = 0;           ///< strain at zero stress (linear interpolation), NaN if never reached
+  bool recovered = false;               ///< |residual - zero-stress strain of the loading line| <= recovery_tolerance
+};
+
+/// Elastic energy of one contact (normal, tangential, rolling springs).
+struct contact_energy {
+  std::int64_t id_i = 0, id_j = 0;
+  double normal = 0, tangential = 0, rolling = 0;
+  double elastic() const noexcept { return normal + tangential + rolling; }
+};
+
+/// Everything measured at one target phi.
+struct phi_measurement {
+  double phi_target = 0;
+  double phi = 0;           ///< after the free-wall relaxation (the state tested)
+  double gap = 0;           ///< H_ref [D]
+  std::uint64_t step = 0;   ///< step count at the relaxed state
+  std::uint64_t relax_steps = 0;
+  bool relaxed = false;
+  std::vector<std::int64_t> ids;        ///< free particles
+  std::vector<double> positions;        ///< free particles, 3 per particle, x-y wrapped into [0, L)
+  std::vector<int> contact_numbers;     ///< free particles: contacts with any particle (walls included)
+  std::vector<int> contact_numbers_free;  ///< free particles: contacts with free particles only
+  std::vector<stress_point> loading;    ///< point 0: the relaxed state held to equilibrium
+  std::vector<probe> probes;
+  std::vector<contact_energy> energies_before, energies_after;  ///< at loading points 0 and 1
+  dem::particles<double> snapshot;      ///< all particles at the relaxed state
+  std::vector<int> snapshot_coordination;
+};
+
+/// Progress reports: the phase name, the fraction of the whole run done (0..1) and the step count.
+using progress_callback = std::function<void(const std::string& phase, double fraction, std::uint64_t step)>;
+
+// ---- the run ---------------------------------------------------------------------------------------------------
+
+namespace detail {
+inline std::string short_number(double v) {  // progress messages: 4 significant digits
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+}  // namespace detail
+using detail::short_number;
+
+/// The saved state between target phis (see save/resume in checkpoint.hpp).
+template <class Record>
+struct run_state {
+  std::size_t next_target = 0;  ///< index of the next target phi to reach
+  std::uint64_t step = 0;
+  dem::particles<double> particles;
+  std::vector<Record> contacts;
+};
+
+template <class Law, class Thermostat>
+class consolidation {
+ public:
+  using system_type = dem::system<Law, Thermostat>;
+  using record_type = typename system_type::contact_record;
+  using state_type = run_state<record_type>;
+
+  /// A fresh run from the scene's initial configuration.
+  explicit consolidation(scene sc, progress_callback progress = {})
+      : sc_(std::move(sc)), progress_(std::move(progress)) {
+    sc_.validate();
+    auto init = make_initial_configuration(sc_);
+    side_ = init.side;
+    box_ = init.box;
+    sys_ = make_system(std::move(init.particles));
+    find_walls();
+    const double dtc = sys_->time_step_limit().dt_critical;
+    dt_ = sc_.dt_fraction * dtc;
+    // The system was built with a provisional step; rebuild it with dt from the law's critical step.
+    auto p = sys_->state();
+    sys_ = make_system(std::move(p));
+  }
+
+  /// Continues from a saved state (the same scene).
+  consolidation(scene sc, const state_type& st, progress_callback progress = {})
+      : sc_(std::move(sc)), progress_(std::move(progress)) {
+    sc_.validate();
+    const auto init = make_initial_configuration(sc_);
+    side_ = init.side;
+    box_ = init.box;
+    sys_ = make_system(st.particles);
+    find_walls();
+    dt_ = sc_.dt_fraction * sys_->time_step_limit().dt_critical;
+    sys_ = make_system(st.particles);
+    sys_->restore(st.step, st.contacts);
+    next_ = st.next_target;
+  }
+
+  const scene& parameters() const noexcept { return sc_; }
+  double dt() const noexcept { return dt_; }
+  double side() const noexcept { return side_; }
+  double wall_speed() const noexcept { return sc_.wall_speed(); }
+  std::size_t next_target() const noexcept { return next_; }
+  bool finished() const noexcept { return next_ >= sc_.phi_targets.size(); }
+  const system_type& system() const noexcept { return *sys_; }
+
+  /// The current wall gap H [D] and volume fraction.
+  double gap() const { return sys_->state().x[3 * top0_ + 2] - sys_->state().x[3 * bot0_ + 2]; }
+  double phi() const { return sc_.particle_volume() / (side_ * side_ * gap()); }
+
+  /// The run state at this point (between target phis).
+  state_type save() const {
+    state_type st;
+    st.next_target = next_;
+    st.step = sys_->step_count();
+    st.particles = sys_->state();
+    st.contacts = sys_->contact_records();
+    return st;
+  }
+
+  /// Round trip through the saved state: the uninterrupted run continues exactly as a resumed one would.
+  state_type checkpoint() {
+    state_type st = save();
+    sys_ = make_system(st.particles);
+    sys_->restore(st.step, st.contacts);
+    return st;
+  }
+
+  /// Runs stages 1-3 for the next target phi and returns its measurements.
+  phi_measurement advance() {
+    if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::advance", "next target", next_,
+                                           "is past the last target phi");
+    const double target = sc_.phi_targets[next_];
+    compress_to(target);
+    phi_measurement m;
+    m.phi_target = target;
+    relax_walls(m);
+    test(m);
+    ++next_;
+    return m;
+  }
+
+ private:
+  scene sc_;
+  progress_callback progress_;
+  double side_ = 0, dt_ = 0;
+  dem::box<double> box_;
+  std::unique_ptr<system_type> sys_;
+  std::vector<std::size_t> bottom_, top_;
+  std::size_t bot0_ = 0, top0_ = 0;
+  std::size_t next_ = 0;
+  double done_ = 0;  // progress fraction
+
+  Thermostat make_thermostat() const {
+    if constexpr (std::is_same_v<Thermostat, dem::langevin<double>>) {
+      return Thermostat({sc_.kT(), sc_.langevin_damp, true, sc_.seed});
+    } else {
+      return Thermostat({sc_.langevin_damp, true});
+    }
+  }
+
+  std::unique_ptr<system_type> make_system(dem::particles<double> p) const {
+    dem::settings<double> st;
+    // Before dt is known (first construction) a step well inside the limit of any Table I law.
+    st.dt = dt_ > 0 ? dt_ : 1e-3;
+    st.skin = sc_.skin;
+    st.threads = sc_.threads;
+    return std::make_unique<system_type>(std::move(p), box_, law_params<Law>(sc_), st, make_thermostat());
+  }
+
+  void find_walls() {
+    bottom_.clear();
+    top_.clear();
+    const auto& p = sys_->state();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.group[i] == bottom_wall) bottom_.push_back(i);
+      if (p.group[i] == top_wall) top_.push_back(i);
+    }
+    if (bottom_.empty() || top_.empty())
+      throw_invalid_argument("gelmech::protocol::consolidation", "walls", bottom_.size(), "must both exist");
+    bot0_ = bottom_.front();
+    top0_ = top_.front();
+  }
+
+  void report(const std::string& phase) {
+    if (progress_) progress_(phase, done_, sys_->step_count());
+  }
+
+  // Compression stresses of the two walls [k_n / D]: positive when the network pushes the walls apart.
+  std::pair<double, double> wall_stresses() const {
+    const auto& f = sys_->state().f;
+    double top = 0, bot = 0;
+    for (std::size_t i : top_) top += f[3 * i + 2];
+    for (std::size_t i : bottom_) bot += f[3 * i + 2];
+    const double area = side_ * side_;
+    return {top / area, -bot / area};
+  }
+
+  void set_wall_speed(double v) {  // both walls close at v (> 0) or open (< 0)
+    sys_->set_group_velocity(bottom_wall, {0, 0, v});
+    sys_->set_group_velocity(top_wall, {0, 0, -v});
+  }
+
+  void set_test_conditions(bool testing) {
+    if constexpr (std::is_same_v<Thermostat, dem::langevin<double>>) {
+      auto& th = sys_->thermostat();
+      th.set_kT(testing && !sc_.brownian_in_tests ? 0.0 : (sc_.brownian ? sc_.kT() : 0.0));
+      th.set_damp(testing ? sc_.test_damp : sc_.langevin_damp);
+    } else {
+      sys_->thermostat().set_damp(testing ? sc_.test_damp : sc_.langevin_damp);
+    }
+  }
+
+  // Stage 1 / 3: both walls close at V0 until the gap of the target phi.
+  void compress_to(double target) {
+    set_test_conditions(false);
+    const double v0 = sc_.wall_speed();
+    const double h_target = sc_.gap_at(target);
+    const double h_start = gap();
+    if (!(h_target < h_start)) return;  // already there (a relaxation opened it less than it was compressed)
+    const double travel = (h_start - h_target) / 2;
+    const auto nsteps = static_cast<std::uint64_t>(std::ceil(travel / (v0 * dt_)));
+    set_wall_speed(travel / (double(nsteps) * dt_));  // lands exactly on the target gap
+    const double share = 0.35 / double(sc_.phi_targets.size());
+    const double start = done_;
+    const std::uint64_t chunk = std::max<std::uint64_t>(1, nsteps / 50);
+    for (std::uint64_t k = 0; k < nsteps; k += chunk) {
+      sys_->run(std::min(chunk, nsteps - k));
+      done_ = start + share * double(std::min(k + chunk, nsteps)) / double(nsteps);
+      report("compress to phi " + short_number(target));
+    }
+    set_wall_speed(0);
+  }
+
+  // Stage 2a: the walls move freely (rigid layers of mass M = n_w m with drag M v / wall_damp) until both wall
+  // stresses are below relax_stress.
+  void relax_walls(phi_measurement& m) {
+    set_test_conditions(true);
+    const double mw = double(top_.size()), dt = dt_, damp = sc_.wall_damp;
+    double vt = 0, vb = 0;  // top and bottom wall velocities (z)
+    auto free_walls = [&](system_type& s) {
+      const auto& f = s.state().f;
+      double ft = 0, fb = 0;
+      for (std::size_t i : top_) ft += f[3 * i + 2];
+      for (std::size_t i : bottom_) fb += f[3 * i + 2];
+      vt += dt * (ft / mw - vt / damp);
+      vb += dt * (fb / mw - vb / damp);
+      s.set_group_velocity(top_wall, {0, 0, vt});
+      s.set_group_velocity(bottom_wall, {0, 0, vb});
+    };
+    std::uint64_t steps = 0;
+    const auto window = static_cast<std::uint64_t>(sc_.equilibrium_window);
+    bool ok = false, quiet = false;
+    while (steps < static_cast<std::uint64_t>(sc_.max_relax_steps)) {
+      for (std::uint64_t k = 0; k < window; ++k) sys_->step(free_walls);
+      steps += window;
+      const auto [st, sb] = wall_stresses();
+      // Negligible stress at both walls in two consecutive checks (a single check can catch an oscillating wall
+      // at its zero crossing).
+      const bool small = std::abs(st) < sc_.relax_stress && std::abs(sb) < sc_.relax_stress;
+      if (small && quiet) {
+        ok = true;
+        break;
+      }
+      quiet = small;
+    }
+    set_wall_speed(0);
+    m.relax_steps = steps;
+    m.relaxed = ok;
+    report("relax at phi " + short_number(m.phi_target));
+  }
+
+  // Holds the walls fixed until static equilibrium: every window steps, |s_top - s_bottom| <= rtol |s| + atol
+  // and the mean stress changed by <= rtol |s| + atol over the window.
+  stress_point hold(system_type& s, double strain) const {
+    stress_point p;
+    p.strain = strain;
+    const auto window = static_cast<std::uint64_t>(sc_.equilibrium_window);
+    double last = std::numeric_limits<double>::quiet_NaN();
+    const auto stresses = [&]() {
+      const auto& f = s.state().f;
+      double top = 0, bot = 0;
+      for (std::size_t i : top_) top += f[3 * i + 2];
+      for (std::size_t i : bottom_) bot += f[3 * i + 2];
+      return std::pair<double, double>{top / (side_ * side_), -bot / (side_ * side_)};
+    };
+    while (p.hold_steps < static_cast<std::uint64_t>(sc_.max_hold_steps)) {
+      s.run(window);
+      p.hold_steps += window;
+      const auto [top, bot] = stresses();
+      const double mean = 0.5 * (top + bot);
+      const double tol = sc_.equilibrium_rtol * std::abs(mean) + sc_.equilibrium_atol;
+      p.sigma_top = top;
+      p.sigma_bottom = bot;
+      if (std::abs(top - bot) <= tol && std::abs(mean - last) <= tol) {
+        p.converged = true;
+        break;
+      }
+      last = mean;
+    }
+    return p;
+  }
+
+  // Moves both walls so that the gap changes by dgap (> 0 closes) at the increment speed.
+  void move_gap(system_type& s, double dgap) const {
+    const double v = sc_.increment_speed > 0 ? sc_.increment_speed : sc_.wall_speed();
+    const double travel = std::abs(dgap) / 2;
+    const auto nsteps = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(travel / (v * dt_))));
+    const double u = (dgap > 0 ? 1.0 : -1.0) * travel / (double(nsteps) * dt_);
+    s.set_group_velocity(bottom_wall, {0, 0, u});
+    s.set_group_velocity(top_wall, {0, 0, -u});
+    s.run(nsteps);
+    s.set_group_velocity(bottom_wall, {0, 0, 0});
+    s.set_group_velocity(top_wall, {0, 0, 0});
+  }
+
+  std::vector<contact_energy> energies(const system_type& s) const {
+    std::vector<contact_energy> out;
+    const auto& p = s.state();
+    s.for_each_contact([&](std::size_t i, std::size_t j, const auto& ps, const auto&, const double* h) {
+      const auto e = Law::energy(s.coeffs(), ps, h);
+      contact_energy c;
+      c.id_i = p.id[i];
+      c.id_j = p.id[j];
+      c.normal = e.normal;
+      c.tangential = e.tangential;
+      c.rolling = e.rolling;
+      out.push_back(c);
+    });
+    return out;
+  }
+
+  void record_structure(phi_measurement& m) const {
+    const auto& p = sys_->state();
+    m.gap = gap();
+    m.phi = phi();
+    m.step = sys_->step_count();
+    const auto z = sys_->contact_numbers();
+    std::vector<int> zfree(p.size(), 0);
+    sys_->for_each_contact([&](std::size_t i, std::size_t j, const auto&, const auto&, const double*) {
+      if (p.group[i] == network && p.group[j] == network) {
+        ++zfree[i];
+        ++zfree[j];
+      }
+    });
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.group[i] != network) continue;
+      m.ids.push_back(p.id[i]);
+      for (int k = 0; k < 3; ++k) m.positions.push_back(p.x[3 * i + k]);
+      m.contact_numbers.push_back(z[i]);
+      m.contact_numbers_free.push_back(zfree[i]);
+    }
+    m.snapshot = p;
+    m.snapshot_coordination = z;
+  }
+
+  // Stage 2b-c: stepwise loading with decompression probes, beyond the offset yield strain.
+  void test(phi_measurement& m) {
+    set_test_conditions(true);
+    const double h_ref = gap();
+    const double de = sc_.strain_increment;
+    const double share = 0.65 / double(sc_.phi_targets.size());
+    const double start = done_;
+    const auto max_inc = static_cast<int>(std::floor(sc_.max_test_strain / de + 1e-9));
+    m.loading.push_back(hold(*sys_, 0.0));
+    record_structure(m);
+    m.energies_before = energies(*sys_);
+    double modulus = 0;  // running estimate from the first increments, for the offset criterion
+    for (int k = 1; k <= max_inc; ++k) {
+      const double strain = k * de;
+      move_gap(*sys_, de * h_ref);
+      m.loading.push_back(hold(*sys_, strain));
+      // No finite modulus (not gelled): the stress rise over two increments is below gel_stress.
+      if (k == 2 && std::abs(m.loading[2].sigma() - m.loading[0].sigma()) < sc_.gel_stress) break;
+      if (k == 1) m.energies_after = energies(*sys_);
+      if (k <= 3) modulus = (m.loading.back().sigma() - m.loading.front().sigma()) / strain;
+      // Probes until two in a row fail to recover (the yield strain is then bracketed; later probes only cost).
+      const bool probing = m.probes.size() < 2 || m.probes[m.probes.size() - 1].recovered ||
+                           m.probes[m.probes.size() - 2].recovered;
+      if (sc_.probe_every > 0 && k % sc_.probe_every == 0 && probing) {
+        // Zero-stress strain of the loading line so far: the relaxed state keeps a small stress.
+        const double e0 = modulus > 0 ? -m.loading.front().sigma() / modulus : 0.0;
+        m.probes.push_back(decompress(h_ref, strain, e0));
+      }
+      done_ = start + share * double(k) / double(max_inc);
+      report("test at phi " + short_number(m.phi_target) + ", strain " +
+             short_number(strain));
+      // Past the offset yield by the factor beyond_yield: the curve fell below the offset line E (e - offset)
+      // at some strain e_y and the strain reached beyond_yield e_y.
+      if (k > 3 && modulus > 0) {
+        double ey = 0;
+        for (const auto& q : m.loading)
+          if (q.strain > sc_.offset && q.sigma() < modulus * (q.strain - sc_.offset)) {
+            ey = q.strain;
+            break;
+          }
+        if (ey > 0 && strain >= sc_.beyond_yield * ey) break;
+      }
+    }
+    done_ = start + share;
+  }
+
+  // A copy of the loaded network unloads in steps until its stress falls to zero.
+  probe decompress(double h_ref, double strain, double strain_zero) const {
+    probe pr;
+    pr.from_strain = strain;
+    system_type s = *sys_;
+    pr.unloading.push_back(hold(s, strain));  // the loaded state (already at equilibrium: one window)
+    double e = strain;
+    pr.residual_strain = std::numeric_limits<double>::quiet_NaN();
+    const double floor_strain = strain_zero - strain;  // far enough: an elastic network crosses zero near strain_zero
+    while (e > floor_strain) {
+      // Steps of unload_increment, or of a sixth of the amplitude when that is larger (about six holds a probe).
+      const double de = std::min(std::max(sc_.unload_increment, strain / 6), e - floor_strain);
+      move_gap(s, -de * h_ref);
+      e -= de;
+      pr.unloading.push_back(hold(s, e));
+      const auto& a = pr.unloading[pr.unloading.size() - 2];
+      const auto& b = pr.unloading.back();
+      if (b.sigma() <= 0) {
+        const double t = a.sigma() / (a.sigma() - b.sigma());
+        pr.residual_strain = a.strain + t * (b.strain - a.strain);
+        break;
+      }
+    }
+    pr.recovered =
+        std::isfinite(pr.residual_strain) && std::abs(pr.residual_strain - strain_zero) <= sc_.recovery_tolerance;
+    return pr;
+  }
+};
+
+}  // namespace gelmech::protocol

@@ -1,0 +1,124 @@
+// One consolidation run of a scene, end to end, with its work directory: the law and thermostat the scene needs
+// are chosen at compile time per instantiation (run_scene<Law, Thermostat>) or by the scene at run time (run_scene,
+// which instantiates only the combinations a scene can name). After each target phi the raw measurement
+// (phi_<k>.json), the snapshots (LAMMPS dump and VTK .vtp) and a checkpoint are written to the work directory,
+// atomically; a run started with resume = true continues from the last checkpoint and gives the same results.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gelmech/dem/langevin.hpp"
+#include "gelmech/io/atomic_file.hpp"
+#include "gelmech/io/lammps_dump.hpp"
+#include "gelmech/io/vtk.hpp"
+#include "gelmech/protocol/checkpoint.hpp"
+#include "gelmech/protocol/consolidation.hpp"
+#include "gelmech/protocol/measurement_json.hpp"
+#include "gelmech/protocol/run_output.hpp"
+#include "gelmech/protocol/scene.hpp"
+
+namespace gelmech::protocol {
+
+namespace detail {
+inline std::string phi_file(std::size_t k) { return "phi_" + std::to_string(k) + ".json"; }
+inline std::string snapshot_stem(std::size_t k, double phi) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "snapshot_%zu_phi%.4f", k, phi);
+  return buf;
+}
+}  // namespace detail
+
+/// max_targets: stop after computing this many target phis in this invocation (the rest is left to a resume).
+template <class Law, class Thermostat>
+run_output run_scene(const scene& sc, const std::filesystem::path& work, bool resume,
+                     const progress_callback& progress = {}, std::size_t max_targets = SIZE_MAX) {
+  namespace fs = std::filesystem;
+  using C = consolidation<Law, Thermostat>;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::error_code ec;
+  fs::create_directories(work, ec);
+  if (ec) throw runtime_error("gelmech::protocol::run_scene: cannot create " + work.string() + ": " + ec.message());
+  const fs::path ck = work / "checkpoint.bin";
+  run_output out;
+  out.parameters = sc;
+  std::unique_ptr<C> c;
+  if (resume && fs::exists(ck)) {
+    const auto st = read_checkpoint<C>(ck.string(), sc);
+    for (std::size_t k = 0; k < st.next_target; ++k) {
+      std::ifstream in(work / detail::phi_file(k));
+      const auto j = nlohmann::json::parse(in, nullptr, false);
+      if (j.is_discarded())
+        throw runtime_error("gelmech::protocol::run_scene: " + (work / detail::phi_file(k)).string() +
+                            " is missing or corrupt; cannot resume");
+      out.measurements.push_back(phi_measurement_from(j));
+    }
+    c = std::make_unique<C>(sc, st, progress);
+    out.resumed_at = st.next_target;
+  } else {
+    c = std::make_unique<C>(sc, progress);
+  }
+  out.dt = c->dt();
+  out.side = c->side();
+  out.wall_speed = sc.wall_speed();
+  out.kT = sc.kT();
+  const auto lim = c->system().time_step_limit();
+  out.dt_critical = lim.dt_critical;
+  out.critical_mode = lim.mode;
+  out.particles = c->system().state().size();
+  const std::uint64_t step_start = c->system().step_count();
+  std::size_t computed = 0;
+  while (!c->finished() && computed++ < max_targets) {
+    const std::size_t k = c->next_target();
+    phi_measurement m = c->advance();
+    if (sc.snapshot) {
+      const std::string stem = detail::snapshot_stem(k, m.phi);
+      const auto& d = c->system().domain();
+      io::write_lammps_dump(work / (stem + ".dump"), m.step, m.snapshot, d, m.snapshot_coordination);
+      io::write_vtp(work / (stem + ".vtp"), m.snapshot, m.snapshot_coordination);
+    }
+    io::write_file_atomically(work / detail::phi_file(k), [&](std::ostream& os) { os << to_json(m).dump(); });
+    const auto st = c->checkpoint();
+    write_checkpoint<C>(ck.string(), sc, st);
+    m.snapshot = {};  // the files hold it
+    out.measurements.push_back(std::move(m));
+  }
+  out.complete = c->finished();
+  for (std::size_t k = 0; k < out.measurements.size(); ++k)
+    if (sc.snapshot)
+      for (const char* ext : {".dump", ".vtp"})
+        out.snapshots.push_back(detail::snapshot_stem(k, out.measurements[k].phi) + ext);
+  out.steps = c->system().step_count() - step_start;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+/// The scene's own law and thermostat: rolling none / seed / reff, Brownian (Langevin) or not (drag only).
+inline run_output run_scene(const scene& sc, const std::filesystem::path& work, bool resume,
+                            const progress_callback& progress = {}, std::size_t max_targets = SIZE_MAX) {
+  using seed_rr = consolidation_law<contact::seed_convention>;
+  using reff_rr = consolidation_law<contact::seed_reff_rolling_convention>;
+  using no_rr = consolidation_law_no_rolling;
+  using lv = dem::langevin<double>;
+  using dg = dem::drag<double>;
+  switch (sc.rolling) {
+    case rolling_model::seed:
+      return sc.brownian ? run_scene<seed_rr, lv>(sc, work, resume, progress, max_targets)
+                         : run_scene<seed_rr, dg>(sc, work, resume, progress, max_targets);
+    case rolling_model::reff:
+      return sc.brownian ? run_scene<reff_rr, lv>(sc, work, resume, progress, max_targets)
+                         : run_scene<reff_rr, dg>(sc, work, resume, progress, max_targets);
+    case rolling_model::none:
+      return sc.brownian ? run_scene<no_rr, lv>(sc, work, resume, progress, max_targets)
+                         : run_scene<no_rr, dg>(sc, work, resume, progress, max_targets);
+  }
+  throw_invalid_argument("gelmech::protocol::run_scene", "rolling", static_cast<int>(sc.rolling), "is unknown");
+}
+
+}  // namespace gelmech::protocol

@@ -1,0 +1,104 @@
+// JSON form of the raw measurements of a consolidation run (one file per target phi), so that a resumed run
+// carries the measurements of the phis it does not repeat. Doubles are written by nlohmann::json with their
+// shortest round-trip form: reading back gives the same values bit for bit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gelmech/protocol/consolidation.hpp"
+
+namespace gelmech::protocol {
+
+inline nlohmann::json to_json(const stress_point& p) {
+  return {p.strain, p.sigma_top, p.sigma_bottom, p.hold_steps, p.converged};
+}
+inline stress_point stress_point_from(const nlohmann::json& j) {
+  stress_point p;
+  p.strain = j.at(0).get<double>();
+  p.sigma_top = j.at(1).get<double>();
+  p.sigma_bottom = j.at(2).get<double>();
+  p.hold_steps = j.at(3).get<std::uint64_t>();
+  p.converged = j.at(4).get<bool>();
+  return p;
+}
+
+inline nlohmann::json to_json(const phi_measurement& m) {
+  nlohmann::json j;
+  j["phi_target"] = m.phi_target;
+  j["phi"] = m.phi;
+  j["gap"] = m.gap;
+  j["step"] = m.step;
+  j["relax_steps"] = m.relax_steps;
+  j["relaxed"] = m.relaxed;
+  j["ids"] = m.ids;
+  j["positions"] = m.positions;
+  j["contact_numbers"] = m.contact_numbers;
+  j["contact_numbers_free"] = m.contact_numbers_free;
+  auto pts = nlohmann::json::array();
+  for (const auto& p : m.loading) pts.push_back(to_json(p));
+  j["loading"] = pts;
+  auto probes = nlohmann::json::array();
+  for (const auto& pr : m.probes) {
+    auto u = nlohmann::json::array();
+    for (const auto& p : pr.unloading) u.push_back(to_json(p));
+    probes.push_back({{"from_strain", pr.from_strain},
+                      {"unloading", u},
+                      {"residual_strain", std::isfinite(pr.residual_strain) ? nlohmann::json(pr.residual_strain)
+                                                                            : nlohmann::json(nullptr)},
+                      {"recovered", pr.recovered}});
+  }
+  j["probes"] = probes;
+  auto energies = [](const std::vector<contact_energy>& es) {
+    auto a = nlohmann::json::array();
+    for (const auto& e : es) a.push_back({e.id_i, e.id_j, e.normal, e.tangential, e.rolling});
+    return a;
+  };
+  j["energies_before"] = energies(m.energies_before);
+  j["energies_after"] = energies(m.energies_after);
+  return j;
+}
+
+inline phi_measurement phi_measurement_from(const nlohmann::json& j) {
+  phi_measurement m;
+  m.phi_target = j.at("phi_target").get<double>();
+  m.phi = j.at("phi").get<double>();
+  m.gap = j.at("gap").get<double>();
+  m.step = j.at("step").get<std::uint64_t>();
+  m.relax_steps = j.at("relax_steps").get<std::uint64_t>();
+  m.relaxed = j.at("relaxed").get<bool>();
+  m.ids = j.at("ids").get<std::vector<std::int64_t>>();
+  m.positions = j.at("positions").get<std::vector<double>>();
+  m.contact_numbers = j.at("contact_numbers").get<std::vector<int>>();
+  m.contact_numbers_free = j.at("contact_numbers_free").get<std::vector<int>>();
+  for (const auto& p : j.at("loading")) m.loading.push_back(stress_point_from(p));
+  for (const auto& pj : j.at("probes")) {
+    probe pr;
+    pr.from_strain = pj.at("from_strain").get<double>();
+    for (const auto& p : pj.at("unloading")) pr.unloading.push_back(stress_point_from(p));
+    const auto& r = pj.at("residual_strain");
+    pr.residual_strain = r.is_null() ? std::numeric_limits<double>::quiet_NaN() : r.get<double>();
+    pr.recovered = pj.at("recovered").get<bool>();
+    m.probes.push_back(pr);
+  }
+  auto energies = [](const nlohmann::json& a) {
+    std::vector<contact_energy> es;
+    for (const auto& e : a) {
+      contact_energy c;
+      c.id_i = e.at(0).get<std::int64_t>();
+      c.id_j = e.at(1).get<std::int64_t>();
+      c.normal = e.at(2).get<double>();
+      c.tangential = e.at(3).get<double>();
+      c.rolling = e.at(4).get<double>();
+      es.push_back(c);
+    }
+    return es;
+  };
+  m.energies_before = energies(j.at("energies_before"));
+  m.energies_after = energies(j.at("energies_after"));
+  return m;
+}
+
+}  // namespace gelmech::protocol

@@ -1,0 +1,207 @@
+// The results folder of a consolidation study: CSV tables (properties per phi, stress-strain points, contact-number
+// distributions, power-law fits, the fitted Eq. 21 curve, seed aggregates), a JSON summary, and the snapshots of
+// each run, all written into a staged directory that replaces the old folder only when complete (io::staged_directory).
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gelmech/io/atomic_file.hpp"
+#include "gelmech/io/csv.hpp"
+#include "gelmech/io/vtk.hpp"
+#include "gelmech/protocol/evaluate.hpp"
+#include "gelmech/protocol/run_output.hpp"
+#include "gelmech/theory/yield_stress.hpp"
+#include "gelmech/core/version.hpp"
+
+namespace gelmech::protocol {
+
+/// One run of a study: its label (e.g. "F0=0.005 seed=1"), work directory and results.
+struct study_run {
+  std::string label;
+  std::filesystem::path work;
+  run_output output;
+  run_properties properties;
+};
+
+namespace detail {
+inline nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+inline nlohmann::json to_json(const series_fit& f) {
+  return {{"quantity", f.quantity}, {"ok", f.ok},         {"why", f.why},
+          {"exponent", num(f.exponent)}, {"exponent_se", num(f.exponent_se)}, {"prefactor", num(f.prefactor)},
+          {"prefactor_se", num(f.prefactor_se)}, {"r2", num(f.r2)}, {"points", f.points}};
+}
+inline double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  std::size_t n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) {
+      s += x;
+      ++n;
+    }
+  return n ? s / double(n) : nan;
+}
+inline double spread_of(const std::vector<double>& v) {  // sample standard deviation
+  const double m = mean_of(v);
+  double s = 0;
+  std::size_t n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) {
+      s += (x - m) * (x - m);
+      ++n;
+    }
+  return n > 1 ? std::sqrt(s / double(n - 1)) : nan;
+}
+}  // namespace detail
+
+/// Writes the tables, the summary and the snapshots into dir (an existing, empty staging directory).
+inline void write_study(const std::filesystem::path& dir, const std::vector<study_run>& runs,
+                        const nlohmann::json& extra_summary = {}) {
+  namespace fs = std::filesystem;
+  using io::csv_table;
+  csv_table props("properties",
+                  {"run", "F0", "seed", "rolling", "phi_target", "phi", "gap", "z_mean", "z_se", "z_free_mean", "q",
+                   "q_se", "q_status", "gelled", "E", "E_se", "strain_zero", "linear_points", "yield_strain_offset",
+                   "yield_stress_offset", "yield_strain_decompression", "yield_stress_decompression",
+                   "decompression_yielded", "alpha_contacts", "alpha_particles", "holds", "holds_unconverged",
+                   "max_wall_mismatch", "relax_steps", "relaxed"});
+  csv_table ss("stress_strain", {"run", "F0", "seed", "phi_target", "phi", "branch", "strain", "sigma", "sigma_top",
+                                 "sigma_bottom", "hold_steps", "converged"});
+  csv_table zd("contact_numbers", {"run", "F0", "seed", "phi_target", "phi", "z", "fraction"});
+  csv_table fits("fits", {"run", "F0", "seed", "quantity", "ok", "exponent", "exponent_se", "prefactor",
+                          "prefactor_se", "r2", "points", "why"});
+  csv_table curve("theory_curve", {"run", "F0", "seed", "phi", "P_Y_model", "yield_strain_model"});
+  nlohmann::json summary;
+  summary["gelmech_version"] = std::to_string(GELMECH_VERSION_MAJOR) + "." + std::to_string(GELMECH_VERSION_MINOR) +
+                               "." + std::to_string(GELMECH_VERSION_PATCH);
+  summary["runs"] = nlohmann::json::array();
+  for (const auto& r : runs) {
+    const auto& o = r.output;
+    const auto& sc = o.parameters;
+    const double F0 = sc.F0;
+    const auto seed = static_cast<double>(sc.seed);
+    nlohmann::json js;
+    js["label"] = r.label;
+    js["scene"] = to_json(sc);
+    js["derived"] = {{"L", o.side}, {"H0", sc.initial_gap()}, {"V0", o.wall_speed}, {"kT", o.kT}, {"dt", o.dt},
+                     {"dt_critical", o.dt_critical}, {"critical_mode", o.critical_mode},
+                     {"gilabert_number", sc.gilabert_number()}, {"particles_total", o.particles}};
+    js["seconds"] = o.seconds;
+    js["steps"] = o.steps;
+    js["resumed_at_target"] = o.resumed_at;
+    auto phis = nlohmann::json::array();
+    for (std::size_t k = 0; k < r.properties.phis.size(); ++k) {
+      const auto& p = r.properties.phis[k];
+      const auto& m = o.measurements[k];
+      props.add_row({r.label, F0, seed, std::string(to_string(sc.rolling)), p.phi_target, p.phi, p.gap, p.z_mean,
+                     p.z_se, p.z_free_mean, p.q, p.q_se, p.q_status, double(p.gelled), p.E, p.E_se, p.strain_zero,
+                     double(p.linear_points), p.offset_yield_strain, p.offset_yield_stress,
+                     p.decompression_yield_strain, p.decompression_yield_stress, double(p.decompression_yielded),
+                     p.alpha_contacts, p.alpha_particles, double(p.holds), double(p.holds_unconverged),
+                     p.max_wall_mismatch, double(m.relax_steps), double(m.relaxed)});
+      for (const auto& q : m.loading)
+        ss.add_row({r.label, F0, seed, p.phi_target, p.phi, std::string("loading"), q.strain, q.sigma(), q.sigma_top,
+                    q.sigma_bottom, double(q.hold_steps), double(q.converged)});
+      for (std::size_t b = 0; b < m.probes.size(); ++b)
+        for (const auto& q : m.probes[b].unloading)
+          ss.add_row({r.label, F0, seed, p.phi_target, p.phi, "unloading_" + std::to_string(b), q.strain, q.sigma(),
+                      q.sigma_top, q.sigma_bottom, double(q.hold_steps), double(q.converged)});
+      for (std::size_t z = 0; z < p.z_fraction.size(); ++z)
+        zd.add_row({r.label, F0, seed, p.phi_target, p.phi, double(z), p.z_fraction[z]});
+      nlohmann::json pj;
+      pj["phi_target"] = p.phi_target;
+      pj["phi"] = p.phi;
+      pj["z_mean"] = detail::num(p.z_mean);
+      pj["q"] = detail::num(p.q);
+      pj["gelled"] = p.gelled;
+      pj["E"] = detail::num(p.E);
+      pj["E_se"] = detail::num(p.E_se);
+      pj["yield_strain_offset"] = detail::num(p.offset_yield_strain);
+      pj["yield_stress_offset"] = detail::num(p.offset_yield_stress);
+      pj["yield_strain_decompression"] = detail::num(p.decompression_yield_strain);
+      pj["alpha_particles"] = detail::num(p.alpha_particles);
+      pj["alpha_contacts"] = detail::num(p.alpha_contacts);
+      pj["holds_unconverged"] = p.holds_unconverged;
+      phis.push_back(pj);
+    }
+    js["phis"] = phis;
+    const auto& rp = r.properties;
+    js["phi_gel"] = {{"found", rp.phi_gel_found}, {"value", detail::num(rp.phi_gel)},
+                     {"bracket", {detail::num(rp.phi_gel_lo), detail::num(rp.phi_gel_hi)}}};
+    js["fits"] = nlohmann::json::array();
+    for (const series_fit* f : {&rp.P_Y, &rp.E, &rp.q, &rp.alpha, &rp.yield_strain}) {
+      js["fits"].push_back(detail::to_json(*f));
+      fits.add_row({r.label, F0, seed, f->quantity, double(f->ok), f->exponent, f->exponent_se, f->prefactor,
+                    f->prefactor_se, f->r2, double(f->points), f->why});
+    }
+    js["d_f"] = {{"value", detail::num(rp.d_f)}, {"se", detail::num(rp.d_f_se)}};
+    js["theory_fit"] = {{"ok", rp.theory_ok}, {"why", rp.theory_why}, {"alpha_0", detail::num(rp.theory_alpha0)},
+                        {"alpha_0_se", detail::num(rp.theory_alpha0_se)}, {"z", detail::num(rp.theory_z)}};
+    if (rp.theory_ok) {
+      double lo = 1, hi = 0;
+      for (const auto& p : rp.phis)
+        if (std::isfinite(p.phi)) {
+          lo = std::min(lo, p.phi);
+          hi = std::max(hi, p.phi);
+        }
+      for (int k = 0; k <= 40 && hi > lo; ++k) {
+        const double phi = lo * std::pow(hi / lo, k / 40.0);
+        const auto y = theory::yield_at(rp.theory_params, phi);
+        curve.add_row({r.label, F0, seed, phi, y.stress, y.strain});
+      }
+    }
+    // Snapshots: copied from the work directory, with a ParaView series file.
+    if (!o.snapshots.empty()) {
+      const fs::path sd = dir / "snapshots" / fs::path(r.work).filename();
+      fs::create_directories(sd);
+      std::vector<io::pvd_entry> series;
+      for (const auto& f : o.snapshots) {
+        fs::copy_file(r.work / f, sd / f, fs::copy_options::overwrite_existing);
+        if (f.size() > 4 && f.substr(f.size() - 4) == ".vtp") series.push_back({double(series.size()), f});
+      }
+      if (!series.empty()) io::write_pvd(sd / "series.pvd", series);
+      js["snapshots"] = (fs::path("snapshots") / fs::path(r.work).filename()).string();
+    }
+    summary["runs"].push_back(js);
+  }
+  // Aggregates over seeds: per (F0, rolling, phi target) mean and sample standard deviation.
+  csv_table agg("aggregate", {"F0", "rolling", "phi_target", "runs", "phi", "z_mean", "z_spread", "E", "E_spread",
+                              "P_Y", "P_Y_spread", "yield_strain", "yield_strain_spread", "q", "q_spread",
+                              "alpha", "alpha_spread"});
+  std::map<std::tuple<double, std::string, double>, std::vector<const phi_properties*>> groups;
+  for (const auto& r : runs)
+    for (const auto& p : r.properties.phis)
+      groups[{r.output.parameters.F0, to_string(r.output.parameters.rolling), p.phi_target}].push_back(&p);
+  for (const auto& [key, ps] : groups) {
+    auto col = [&](double phi_properties::*f) {
+      std::vector<double> v;
+      for (const auto* p : ps) v.push_back(p->*f);
+      return v;
+    };
+    agg.add_row({std::get<0>(key), std::get<1>(key), std::get<2>(key), double(ps.size()),
+                 detail::mean_of(col(&phi_properties::phi)), detail::mean_of(col(&phi_properties::z_mean)),
+                 detail::spread_of(col(&phi_properties::z_mean)), detail::mean_of(col(&phi_properties::E)),
+                 detail::spread_of(col(&phi_properties::E)), detail::mean_of(col(&phi_properties::offset_yield_stress)),
+                 detail::spread_of(col(&phi_properties::offset_yield_stress)),
+                 detail::mean_of(col(&phi_properties::offset_yield_strain)),
+                 detail::spread_of(col(&phi_properties::offset_yield_strain)), detail::mean_of(col(&phi_properties::q)),
+                 detail::spread_of(col(&phi_properties::q)), detail::mean_of(col(&phi_properties::alpha_particles)),
+                 detail::spread_of(col(&phi_properties::alpha_particles))});
+  }
+  for (auto it = extra_summary.begin(); extra_summary.is_object() && it != extra_summary.end(); ++it)
+    summary[it.key()] = it.value();
+  props.save(dir / "properties.csv");
+  ss.save(dir / "stress_strain.csv");
+  zd.save(dir / "contact_numbers.csv");
+  fits.save(dir / "fits.csv");
+  curve.save(dir / "theory_curve.csv");
+  agg.save(dir / "aggregate.csv");
+  io::write_file_atomically(dir / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
+}
+
+}  // namespace gelmech::protocol

@@ -1,0 +1,253 @@
+// The consolidation experiment's scene: every parameter of the seed's simulation (SIMULATION PROCEDURE, Table I)
+// and of its protocol in one description that a user writes as JSON and overrides key by key. Reduced units:
+// D = m = k_n = 1. Derived quantities (box, wall speed V0, kT, time step) are computed here from the stated
+// rules, so a scene file states physics, not bookkeeping.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gelmech/core/error.hpp"
+
+namespace gelmech::protocol {
+
+/// Which epsd2 rolling lever the scene uses.
+enum class rolling_model {
+  none,   ///< no rolling resistance (the code is not compiled into the run)
+  seed,   ///< k_r = k_t D^2/4, cap mu_r (D/2) k_n delta (Eq. 2-4)
+  reff,   ///< LIGGGHTS' epsd2 as is: k_r = k_t R_eff^2, cap mu_r R_eff k_n delta
+};
+
+struct scene {
+  // ---- particles and box (SIMULATION PROCEDURE) ----
+  std::int64_t n = 1000;         ///< free particles (the seed: 20000)
+  double phi0 = 0.06;            ///< initial volume fraction, N (pi/6) D^3 / (L^2 H) with H the wall gap
+  double aspect = 200.0 / 30.0;  ///< H0 / L (the seed: 200 D / 30 D); L follows from n, phi0 and aspect
+  double side = 0;               ///< L [D]; 0 = from n, phi0, aspect. If set, H0 follows from n and phi0.
+  // ---- contact law (Table I; reduced units D = m = k_n = 1) ----
+  double F0 = 0.005;             ///< constant attraction F0 / (k_n D)
+  double kt = 1;                 ///< k_t / k_n
+  double mu = 0.5;               ///< sliding friction
+  double mu_r = 0.5;             ///< rolling friction
+  rolling_model rolling = rolling_model::seed;
+  double restitution = 0.2;      ///< normal restitution of a binary collision (sets gamma_n; the seed: unstated)
+  // ---- Brownian motion and wall speed (Table I: V/V0 = 0.6, V = sqrt(kT/m)) ----
+  bool brownian = true;          ///< Langevin noise during flocculation and compression
+  double V_over_V0 = 0.6;        ///< Brownian velocity over the wall speed
+  double langevin_damp = 100;    ///< Langevin damping time tau [t] (solvent drag m v / tau)
+  double gilabert_margin = 10;   ///< sqrt(m D/F0) eps_dot_max = 0.05 / margin sets V0 (Gilabert: < 0.05)
+  double V0 = 0;                 ///< wall speed [D/t]; 0 = from gilabert_margin at the largest target phi
+  // ---- time integration ----
+  double dt_fraction = 0.25;     ///< dt / critical step of the law (the kernel refuses > 0.5)
+  double skin = 0.3;             ///< neighbour skin [D]
+  // ---- protocol (SIMULATION PROCEDURE, stepwise compression/decompression) ----
+  std::vector<double> phi_targets{0.12, 0.19, 0.24, 0.29, 0.34};  ///< volume fractions at which the network is tested
+  double strain_increment = 1e-3;  ///< loading increment of the wall gap (the seed: O(1e-3))
+  double max_test_strain = 0.1;    ///< stop loading at this strain ...
+  double beyond_yield = 1.5;       ///< ... or at this multiple of the offset yield strain, whichever comes first
+  double offset = 1e-3;            ///< the offset of the offset method (0.1 %)
+  int probe_every = 4;             ///< a decompression probe after every this many increments
+  double unload_increment = 2e-3;  ///< unloading increment of a probe (at least a sixth of its amplitude)
+  double recovery_tolerance = 5e-4;  ///< a probe recovers its strain if the residual strain is below this
+  double increment_speed = 0;      ///< wall speed during increments [D/t]; 0 = V0
+  double test_damp = 10;           ///< Langevin damping time during the tests (noise off: a quiescent solvent)
+  bool brownian_in_tests = false;  ///< keep the noise on during the tests (static equilibrium then is statistical)
+  double equilibrium_rtol = 1e-4;  ///< |sigma_top - sigma_bottom| <= rtol |sigma| + atol (the seed: 0.01 %) ...
+  double equilibrium_atol = 1e-7;  ///< ... [k_n / D], and the same bound on the change over one window
+  int equilibrium_window = 200;    ///< steps between equilibrium checks
+  int max_hold_steps = 20000;      ///< a hold ends here even if not converged (recorded as such)
+  double relax_stress = 1e-6;      ///< free-wall relaxation ends when |sigma| of both walls is below this [k_n / D]
+  int max_relax_steps = 40000;     ///< ... or after this many steps
+  double gel_stress = 1e-6;        ///< a stress rise below this over two increments: no finite modulus (not gelled)
+  double wall_damp = 5;            ///< free walls: drag time of the wall layers [t] (near critical: no overshoot)
+  // ---- run ----
+  std::uint64_t seed = 1;        ///< placement and noise
+  int threads = 1;               ///< OpenMP threads per run
+  int snapshot = 1;              ///< write LAMMPS dump + VTK snapshots at each target phi (0: no)
+  std::string name = "default";  ///< label of the run
+
+  // ---- derived quantities ----
+  static constexpr double pi = 3.14159265358979323846;
+  double particle_volume() const { return double(n) * pi / 6; }
+  double box_side() const {
+    return side > 0 ? side : std::cbrt(particle_volume() / (phi0 * aspect));
+  }
+  double initial_gap() const { return particle_volume() / (phi0 * box_side() * box_side()); }
+  double gap_at(double phi) const { return particle_volume() / (phi * box_side() * box_side()); }
+  double max_phi() const { return *std::max_element(phi_targets.begin(), phi_targets.end()); }
+  /// V0: both walls move at V0, eps_dot = 2 V0 / H, largest at the smallest gap (the largest target phi);
+  /// sqrt(m D / F0) eps_dot_max = 0.05 / gilabert_margin.
+  double wall_speed() const {
+    if (V0 > 0) return V0;
+    return 0.05 / gilabert_margin / std::sqrt(1.0 / F0) * gap_at(max_phi()) / 2;
+  }
+  /// The Gilabert number sqrt(m D / F0) eps_dot_max of the compression (must be < 0.05).
+  double gilabert_number() const { return std::sqrt(1.0 / F0) * 2 * wall_speed() / gap_at(max_phi()); }
+  /// kT from V/V0: V = sqrt(kT / m).
+  double kT() const {
+    const double v = V_over_V0 * wall_speed();
+    return v * v;
+  }
+
+  /// Throws gelmech::invalid_argument naming the first bad parameter and its value.
+  void validate() const {
+    constexpr const char* where = "gelmech::protocol::scene";
+    if (n < 2) throw_invalid_argument(where, "n", n, "must be >= 2");
+    require_open_interval(where, "phi0", phi0, 0.0, 0.5);
+    require_positive(where, "aspect", aspect);
+    require_nonnegative(where, "side", side);
+    require_positive(where, "F0", F0);
+    require_positive(where, "kt", kt);
+    require_nonnegative(where, "mu", mu);
+    require_nonnegative(where, "mu_r", mu_r);
+    if (!(restitution > 0 && restitution <= 1))
+      throw_invalid_argument(where, "restitution", restitution, "must lie in (0, 1]");
+    require_nonnegative(where, "V_over_V0", V_over_V0);
+    require_positive(where, "langevin_damp", langevin_damp);
+    require_positive(where, "gilabert_margin", gilabert_margin);
+    require_nonnegative(where, "V0", V0);
+    require_open_interval(where, "dt_fraction", dt_fraction, 0.0, 0.5 + 1e-12);
+    require_positive(where, "skin", skin);
+    if (phi_targets.empty()) throw_invalid_argument(where, "phi_targets", "[]", "must name at least one phi");
+    double last = phi0;
+    for (double p : phi_targets) {
+      require_open_interval(where, "phi_targets", p, 0.0, 0.64);
+      if (!(p > last)) throw_invalid_argument(where, "phi_targets", p, "must increase and exceed phi0");
+      last = p;
+    }
+    require_open_interval(where, "strain_increment", strain_increment, 0.0, 0.1);
+    require_open_interval(where, "max_test_strain", max_test_strain, strain_increment, 0.5);
+    require_positive(where, "beyond_yield", beyond_yield);
+    require_open_interval(where, "offset", offset, 0.0, 0.1);
+    if (probe_every < 0) throw_invalid_argument(where, "probe_every", probe_every, "must be >= 0");
+    require_open_interval(where, "unload_increment", unload_increment, 0.0, 0.1);
+    require_positive(where, "recovery_tolerance", recovery_tolerance);
+    require_nonnegative(where, "increment_speed", increment_speed);
+    require_positive(where, "test_damp", test_damp);
+    require_positive(where, "equilibrium_rtol", equilibrium_rtol);
+    require_nonnegative(where, "equilibrium_atol", equilibrium_atol);
+    if (equilibrium_window < 1)
+      throw_invalid_argument(where, "equilibrium_window", equilibrium_window, "must be >= 1");
+    if (max_hold_steps < equilibrium_window)
+      throw_invalid_argument(where, "max_hold_steps", max_hold_steps, "must be >= equilibrium_window");
+    require_positive(where, "relax_stress", relax_stress);
+    if (max_relax_steps < 0) throw_invalid_argument(where, "max_relax_steps", max_relax_steps, "must be >= 0");
+    require_positive(where, "wall_damp", wall_damp);
+    require_nonnegative(where, "gel_stress", gel_stress);
+    if (threads < 0) throw_invalid_argument(where, "threads", threads, "must be >= 0");
+    const double L = box_side();
+    if (L < 3) throw_invalid_argument(where, "box side L", L, "must be >= 3 D (raise n or lower aspect)");
+    const double g = gilabert_number();
+    if (!(g < 0.05))
+      throw_invalid_argument(where, "V0", wall_speed(),
+                             ("gives sqrt(mD/F0) eps_dot = " + detail::format_value(g) + ", must be < 0.05").c_str());
+  }
+};
+
+/// The `paper` preset: the seed's full scale (N = 20000 in 30 D x 30 D x 200 D at phi = 0.06; Fig. 2's phi).
+inline scene paper_preset() {
+  scene s;
+  s.name = "paper";
+  s.n = 20000;
+  s.side = 30;
+  s.phi_targets = {0.145, 0.19, 0.23, 0.29, 0.34};
+  s.threads = 2;
+  return s;
+}
+
+// ---- JSON ------------------------------------------------------------------------------------------------------
+
+inline const char* to_string(rolling_model r) {
+  switch (r) {
+    case rolling_model::none: return "none";
+    case rolling_model::seed: return "seed";
+    case rolling_model::reff: return "reff";
+  }
+  return "?";
+}
+
+inline rolling_model rolling_model_from(const std::string& s) {
+  if (s == "none") return rolling_model::none;
+  if (s == "seed") return rolling_model::seed;
+  if (s == "reff") return rolling_model::reff;
+  throw_invalid_argument("gelmech::protocol::scene", "rolling", s.c_str(), "must be none, seed or reff");
+}
+
+#define GELMECH_SCENE_FIELDS(X)                                                                                 \
+  X(n) X(phi0) X(aspect) X(side) X(F0) X(kt) X(mu) X(mu_r) X(restitution) X(brownian) X(V_over_V0)              \
+  X(langevin_damp) X(gilabert_margin) X(V0) X(dt_fraction) X(skin) X(phi_targets) X(strain_increment)          \
+  X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment) X(recovery_tolerance)        \
+  X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
+  X(equilibrium_window) X(max_hold_steps) X(relax_stress) X(max_relax_steps) X(gel_stress) X(wall_damp) X(seed)    \
+  X(threads) X(snapshot) X(name)
+
+inline nlohmann::json to_json(const scene& s) {
+  nlohmann::json j;
+#define GELMECH_X(f) j[#f] = s.f;
+  GELMECH_SCENE_FIELDS(GELMECH_X)
+#undef GELMECH_X
+  j["rolling"] = to_string(s.rolling);
+  return j;
+}
+
+namespace detail {
+template <class T>
+void read_field(const nlohmann::json& j, const char* key, T& out) {
+  try {
+    out = j.get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw_invalid_argument("gelmech::protocol::scene", key, j.dump().c_str(), "has the wrong type");
+  }
+}
+}  // namespace detail
+
+/// Sets the fields named in j; unknown keys are errors (a typo must not silently keep a default).
+inline void apply_json(scene& s, const nlohmann::json& j) {
+  if (!j.is_object()) throw_invalid_argument("gelmech::protocol::scene", "json", j.dump().c_str(), "must be an object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    bool known = false;
+#define GELMECH_X(f) \
+  if (k == #f) { detail::read_field(it.value(), #f, s.f); known = true; }
+    GELMECH_SCENE_FIELDS(GELMECH_X)
+#undef GELMECH_X
+    if (k == "rolling") {
+      std::string r;
+      detail::read_field(it.value(), "rolling", r);
+      s.rolling = rolling_model_from(r);
+      known = true;
+    }
+    if (!known) throw_invalid_argument("gelmech::protocol::scene", "key", k.c_str(), "is not a scene parameter");
+  }
+}
+
+/// Applies one command-line override `key=value`; the value is JSON (a number, true/false, [..]) or, failing
+/// that, a string.
+inline void apply_override(scene& s, const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw_invalid_argument("gelmech::protocol::scene", "override", kv.c_str(), "must be key=value");
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+  if (v.is_discarded()) v = value;
+  apply_json(s, nlohmann::json{{key, v}});
+}
+
+inline scene read_scene_file(const std::string& path, scene base = scene{}) {
+  std::ifstream in(path);
+  if (!in) throw_invalid_argument("gelmech::protocol::read_scene_file", "path", path.c_str(), "cannot be opened");
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false, /*ignore_comments=*/true);
+  if (j.is_discarded())
+    throw_invalid_argument("gelmech::protocol::read_scene_file", "path", path.c_str(), "is not valid JSON");
+  apply_json(base, j);
+  return base;
+}
+
+}  // namespace gelmech::protocol

@@ -1,0 +1,286 @@
+// Tests of the consolidation experiment: the scene (Table I defaults, validation naming the parameter, JSON and
+// overrides), the initial configuration (no overlaps, phi0, wall layers), the protocol on a tiny network (static
+// equilibrium at the walls, checkpoint round trip bitwise), and the evaluation glue on measurements with a known
+// answer.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gelmech/protocol.hpp>
+
+using namespace gelmech;
+using protocol::scene;
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+scene tiny_scene() {
+  scene s;
+  s.n = 200;
+  s.phi_targets = {0.2, 0.26};
+  s.strain_increment = 1e-3;
+  s.max_test_strain = 0.004;
+  s.probe_every = 2;
+  s.max_hold_steps = 3000;
+  s.max_relax_steps = 3000;
+  s.F0 = 0.025;
+  s.snapshot = 0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("protocol::scene: the defaults are Table I and the Gilabert bound holds by the stated margin") {
+  const scene s;
+  CHECK_NOTHROW(s.validate());
+  CHECK(s.F0 == 0.005);
+  CHECK(s.kt == 1);
+  CHECK(s.mu == 0.5);
+  CHECK(s.mu_r == 0.5);
+  CHECK(s.V_over_V0 == 0.6);
+  CHECK(s.phi0 == 0.06);
+  // sqrt(m D / F0) * 2 V0 / H_min = 0.05 / margin, by construction of V0 (to rounding).
+  CHECK(s.gilabert_number() == doctest::Approx(0.05 / s.gilabert_margin).epsilon(1e-12));
+  // kT = (0.6 V0)^2 m.
+  CHECK(s.kT() == doctest::Approx(0.36 * s.wall_speed() * s.wall_speed()).epsilon(1e-14));
+  // phi0 = N (pi/6) / (L^2 H0) and H0 / L = aspect.
+  const double L = s.box_side(), H = s.initial_gap();
+  CHECK(double(s.n) * scene::pi / 6 / (L * L * H) == doctest::Approx(0.06).epsilon(1e-13));
+  CHECK(H / L == doctest::Approx(s.aspect).epsilon(1e-13));
+  const scene p = protocol::paper_preset();
+  CHECK_NOTHROW(p.validate());
+  CHECK(p.n == 20000);
+  CHECK(p.box_side() == 30);
+  CHECK(p.initial_gap() == doctest::Approx(20000 * scene::pi / 6 / (0.06 * 900)).epsilon(1e-13));  // 193.9 D
+}
+
+TEST_CASE("protocol::scene: bad values are refused, naming the parameter and the value") {
+  scene s;
+  s.mu = -1;
+  CHECK(error_of([&] { s.validate(); }).find("gelmech::protocol::scene: mu = -1 must be finite and >= 0") != std::string::npos);
+  s = scene{};
+  s.phi_targets = {0.3, 0.2};
+  CHECK(error_of([&] { s.validate(); }).find("phi_targets = 0.2") != std::string::npos);
+  s = scene{};
+  s.restitution = 0;
+  CHECK(error_of([&] { s.validate(); }).find("restitution = 0") != std::string::npos);
+  s = scene{};
+  s.V0 = 1;  // far too fast for F0 = 0.005
+  CHECK(error_of([&] { s.validate(); }).find("must be < 0.05") != std::string::npos);
+  s = scene{};
+  CHECK(error_of([&] { protocol::apply_override(s, "mue=0.3"); }).find("mue is not a scene parameter") !=
+        std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "n=abc"); }).find("n = \"abc\" has the wrong type") !=
+        std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "rolling=maybe"); }).find("rolling = maybe") !=
+        std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "novalue"); }).find("must be key=value") != std::string::npos);
+  CHECK(error_of([&] { protocol::read_scene_file("/nonexistent/scene.json"); }).find("cannot be opened") !=
+        std::string::npos);
+}
+
+TEST_CASE("protocol::scene: JSON round trip and command-line overrides") {
+  scene s;
+  protocol::apply_override(s, "n=1234");
+  protocol::apply_override(s, "phi_targets=[0.15,0.25]");
+  protocol::apply_override(s, "rolling=reff");
+  protocol::apply_override(s, "name=my run");
+  protocol::apply_override(s, "brownian=false");
+  protocol::apply_override(s, "F0=0.025");
+  CHECK(s.n == 1234);
+  CHECK(s.phi_targets == std::vector<double>{0.15, 0.25});
+  CHECK(s.rolling == protocol::rolling_model::reff);
+  CHECK(s.name == "my run");
+  CHECK(!s.brownian);
+  CHECK(s.F0 == 0.025);
+  const auto j = protocol::to_json(s);
+  scene t;
+  protocol::apply_json(t, j);
+  CHECK(protocol::to_json(t) == j);
+  // A file with comments, applied over a preset.
+  const auto path = std::filesystem::temp_directory_path() / "gelmech_test_scene.json";
+  {
+    std::ofstream f(path);
+    f << "{\n  // the seed's stronger attraction\n  \"F0\": 0.025, \"mu_r\": 0.25\n}\n";
+  }
+  const scene u = protocol::read_scene_file(path.string(), protocol::paper_preset());
+  CHECK(u.F0 == 0.025);
+  CHECK(u.mu_r == 0.25);
+  CHECK(u.n == 20000);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("protocol::initial configuration: N spheres without overlap at phi0 between two wall layers") {
+  scene s;
+  s.n = 800;
+  const auto c = protocol::make_initial_configuration(s);
+  const auto& p = c.particles;
+  const double L = c.side, H = c.gap;
+  const auto nw = static_cast<std::size_t>(std::floor(L));
+  REQUIRE(c.wall_particles == nw * nw);
+  REQUIRE(p.size() == 800 + 2 * nw * nw);
+  std::size_t free = 0, bottom = 0, top = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.group[i] == protocol::network) {
+      ++free;
+      CHECK(p.mode[i] == dem::motion::free);
+      CHECK(p.x[3 * i + 2] >= 1.0);
+      CHECK(p.x[3 * i + 2] <= H - 1.0);
+    } else {
+      CHECK(p.mode[i] == dem::motion::prescribed);
+      const double z = p.x[3 * i + 2];
+      if (p.group[i] == protocol::bottom_wall) {
+        ++bottom;
+        CHECK(z == 0.0);
+      }
+      if (p.group[i] == protocol::top_wall) {
+        ++top;
+        CHECK(z == H);
+      }
+    }
+  }
+  CHECK(free == 800);
+  CHECK(bottom == nw * nw);
+  CHECK(top == nw * nw);
+  CHECK(double(free) * scene::pi / 6 / (L * L * H) == doctest::Approx(s.phi0).epsilon(1e-13));
+  // No two free spheres overlap (periodic x-y), brute force over all pairs.
+  double dmin2 = 1e300;
+  for (std::size_t i = 0; i < 800; ++i)
+    for (std::size_t j = i + 1; j < 800; ++j) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double d = p.x[3 * i + k] - p.x[3 * j + k];
+        if (k < 2) d -= L * std::round(d / L);
+        d2 += d * d;
+      }
+      dmin2 = std::min(dmin2, d2);
+    }
+  CHECK(dmin2 >= 1.0);
+  // Deterministic in the seed; another seed places differently.
+  const auto c2 = protocol::make_initial_configuration(s);
+  CHECK(c2.particles.x == p.x);
+  s.seed = 2;
+  const auto c3 = protocol::make_initial_configuration(s);
+  CHECK(c3.particles.x != p.x);
+}
+
+TEST_CASE("protocol::consolidation: held states are in static equilibrium; a checkpoint continues bitwise") {
+  const scene s = tiny_scene();
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  run_t a(s);
+  CHECK(a.dt() == doctest::Approx(s.dt_fraction * a.system().time_step_limit().dt_critical).epsilon(1e-15));
+  const auto m0 = a.advance();
+  CHECK(m0.phi == doctest::Approx(s.phi_targets[0]).epsilon(0.05));  // the free-wall relaxation opens the gap a bit
+  REQUIRE(m0.loading.size() >= 3);
+  for (const auto& q : m0.loading)
+    if (q.converged)  // top and bottom walls carry the same stress at equilibrium (Newton on the whole network)
+      CHECK(std::abs(q.sigma_top - q.sigma_bottom) <=
+            s.equilibrium_rtol * std::abs(q.sigma()) + s.equilibrium_atol + 1e-300);
+  // Strains are those of the gap relative to the relaxed gap.
+  CHECK(m0.loading[1].strain == doctest::Approx(s.strain_increment).epsilon(1e-12));
+
+  const auto st = a.checkpoint();
+  const auto path = (std::filesystem::temp_directory_path() / "gelmech_test_checkpoint.bin").string();
+  protocol::write_checkpoint<run_t>(path, s, st);
+  const auto m1 = a.advance();
+
+  const auto back = protocol::read_checkpoint<run_t>(path, s);
+  CHECK(back.step == st.step);
+  CHECK(back.particles.x == st.particles.x);
+  REQUIRE(back.contacts.size() == st.contacts.size());
+  run_t b(s, back);
+  CHECK(b.next_target() == 1);
+  const auto m1b = b.advance();
+  REQUIRE(m1b.loading.size() == m1.loading.size());
+  for (std::size_t k = 0; k < m1.loading.size(); ++k) {
+    CHECK(m1b.loading[k].sigma_top == m1.loading[k].sigma_top);  // bitwise: the same state, the same arithmetic
+    CHECK(m1b.loading[k].hold_steps == m1.loading[k].hold_steps);
+  }
+  CHECK(b.system().state().x == a.system().state().x);
+
+  // A checkpoint of another scene is refused; a truncated file is an error, not a silent restart.
+  scene other = s;
+  other.mu = 0.4;
+  CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path, other); }).find("different scene") != std::string::npos);
+  std::filesystem::resize_file(path, 200);
+  CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path, s); }).find("truncated") != std::string::npos);
+  std::filesystem::remove(path);
+
+  // The raw measurement survives its JSON form exactly.
+  const auto j = protocol::to_json(m1);
+  const auto m1j = protocol::phi_measurement_from(nlohmann::json::parse(j.dump()));
+  CHECK(protocol::to_json(m1j) == j);
+  CHECK(m1j.loading.back().sigma_bottom == m1.loading.back().sigma_bottom);
+}
+
+TEST_CASE("protocol::evaluate: a measurement with a known modulus, yield points and load-bearing set") {
+  // Loading: sigma = E eps up to eps_k = 0.01, then flat at E eps_k: the 0.1 % offset line E (eps - 0.001) meets the
+  // plateau at eps = eps_k + 0.001, stress E eps_k.
+  const double E = 2.5, ek = 0.01;
+  protocol::phi_measurement m;
+  m.phi_target = m.phi = 0.3;
+  m.gap = 10;
+  for (int k = 0; k <= 20; ++k) {
+    protocol::stress_point p;
+    p.strain = 1e-3 * k;
+    p.sigma_top = p.sigma_bottom = E * std::min(p.strain, ek);
+    p.converged = true;
+    m.loading.push_back(p);
+  }
+  // Probes: recovered at 0.004 and 0.008, not at 0.012 and 0.016: decompression yield strain 0.008.
+  for (double a : {0.004, 0.008, 0.012, 0.016}) {
+    protocol::probe pr;
+    pr.from_strain = a;
+    protocol::stress_point p;
+    p.strain = a;
+    p.sigma_top = p.sigma_bottom = E * std::min(a, ek);
+    pr.unloading.push_back(p);
+    pr.residual_strain = a < 0.01 ? 1e-5 : a - ek;
+    pr.recovered = a < 0.01;
+    m.probes.push_back(pr);
+  }
+  // Contacts: 4 free particles (ids 1..4) in a chain, the last touching a wall particle (id 10). Rises
+  // (1,2) 0.7, (2,3) 0.26, (3,4) 0.03, (4,10) 0.01 of a total 1.0: the two largest carry 0.96 >= 95 %, the largest
+  // alone 0.7 < 95 %. The set touches free particles 1, 2, 3 of 4.
+  m.ids = {1, 2, 3, 4};
+  m.positions = {0.5, 0.5, 1, 1.5, 0.5, 1, 2.5, 0.5, 1, 3.5, 0.5, 1};
+  m.contact_numbers = {1, 2, 2, 2};
+  m.contact_numbers_free = {1, 2, 2, 1};
+  auto c = [](std::int64_t i, std::int64_t j, double e) {
+    protocol::contact_energy x;
+    x.id_i = i;
+    x.id_j = j;
+    x.normal = e;
+    return x;
+  };
+  m.energies_before = {c(1, 2, 0.1), c(2, 3, 0.1), c(3, 4, 0.1), c(4, 10, 0.1)};
+  m.energies_after = {c(1, 2, 0.8), c(2, 3, 0.36), c(3, 4, 0.13), c(4, 10, 0.11)};
+  protocol::run_output run;
+  run.side = 4;
+  run.parameters.offset = 1e-3;
+  run.parameters.recovery_tolerance = 5e-4;
+  const auto p = protocol::evaluate_phi(m, run);
+  CHECK(p.gelled);
+  CHECK(p.E == doctest::Approx(E).epsilon(1e-12));
+  CHECK(p.linear_points == 11);
+  CHECK(p.offset_yield_strain == doctest::Approx(ek + 1e-3).epsilon(1e-12));
+  CHECK(p.offset_yield_stress == doctest::Approx(E * ek).epsilon(1e-12));
+  CHECK(p.decompression_yield_strain == 0.008);
+  CHECK(p.decompression_yielded);
+  CHECK(p.alpha_contacts == doctest::Approx(0.5).epsilon(1e-15));     // 2 of 4 contacts
+  CHECK(p.alpha_particles == doctest::Approx(0.75).epsilon(1e-15));   // particles 1, 2, 3 of the 4 free ones
+  CHECK(p.z_mean == doctest::Approx(7.0 / 4).epsilon(1e-15));
+  CHECK(p.z_free_mean == doctest::Approx(6.0 / 4).epsilon(1e-15));
+}
