@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Runs gelmech's main job on its embedded default (installs missing Debian 12 dependencies first).
-# For now the main job is the theory calculator on the paper's Table I parameters; extra arguments go to it
-# (./run.sh --help lists them).
+# Runs gelmech's main job on its embedded default: the seed's consolidation experiment (flocculation, stepwise
+# compression and decompression at each target phi, the analyses) for both Table I attractions, at reduced N.
+# Installs missing Debian 12 dependencies first. Results go to ./results (replaced atomically when complete);
+# extra arguments go to gelmech-consolidate (./run.sh --help lists them; ./run.sh --preset paper for full scale).
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/deps.sh
 gelmech_install_deps
 gelmech_configure build
-cmake --build build -j"$(nproc)" --target gelmech-theory >/dev/null
-exec ./build/examples/theory/gelmech-theory "$@"
+cmake --build build -j"$(nproc)" --target gelmech-consolidate >/dev/null
+exec ./build/examples/protocol/gelmech-consolidate "$@"

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The preparation study of docs/reproduction.md: the seed's stated parameters against variations of the
+# preparation (Brownian strength, how long it acts, rolling convention, compression rate), each a full
+# gelmech-consolidate run at F0 = 0.005 on the default scene. Usage:
+#   scripts/preparation_study.sh <gelmech-consolidate> <output dir> [jobs] [extra --set ...]
+# Each variant writes <output dir>/<variant>/ (results folder); scripts/preparation_table.py tabulates them.
+set -euo pipefail
+exe=$1; out=$2; jobs=${3:-1}; shift $(( $# >= 3 ? 3 : $# ))
+mkdir -p "$out"
+targets='phi_targets=[0.145,0.19,0.24,0.29,0.34]'
+variants=(
+  "stated|"
+  "brownian_strong_slow|V_over_V0=3 gilabert_margin=30"
+  "brownian_strong|V_over_V0=3"
+  "brownian_off|brownian=false"
+  "rolling_reff|rolling=reff"
+  "rolling_none|rolling=none"
+  "compression_fast|gilabert_margin=3"
+  "compression_slow|gilabert_margin=30"
+)
+run_variant() {
+  local name=${1%%|*} sets=${1#*|} args=()
+  for s in $sets; do args+=(--set "$s"); done
+  "$exe" --F0 0.005 --jobs 1 --no-figures --keep-work --set "$targets" "${args[@]}" "${@:2}" --out "$out/$name" \
+    > "$out/$name.log" 2> "$out/$name.err" && echo "done: $name" || echo "FAILED: $name (see $out/$name.err)"
+}
+export -f run_variant
+export exe out targets
+printf '%s\n' "${variants[@]}" | xargs -P "$jobs" -I{} bash -c 'run_variant "$@"' _ {} "$@"
