@@ -17,6 +17,10 @@
 
 #include <CLI/CLI.hpp>
 
+#if defined(__linux__)
+#include <unistd.h>
+#endif
+
 #include <gelmech/protocol/evaluate.hpp>
 #include <gelmech/protocol/report.hpp>
 #include <gelmech/protocol/scene.hpp>
@@ -72,6 +76,15 @@ std::string fmt(double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__linux__)
+  // Runs share the cores (--jobs) and often the machine: libgomp's spinning barriers then slow two threads down
+  // by an order of magnitude (docs/dem.md, Threads). libgomp reads OMP_WAIT_POLICY when it is loaded, so the
+  // program sets it and re-executes itself once, unless the caller chose a policy.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
+  }
+#endif
   CLI::App app{"gelmech-consolidate: the seed's consolidation experiment (flocculation, stepwise compression and\n"
                "decompression at each target phi, the structural analyses) with CSV/JSON/figure/snapshot results"};
   std::string preset = "default", scene_file, out = "results", plot_script = GELMECH_PLOT_SCRIPT;
