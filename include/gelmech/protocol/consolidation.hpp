@@ -4,7 +4,8 @@
 //      negligible; then the gap is compressed in increments (O(1e-3)) and held, each to static equilibrium (top and
 //      bottom wall stresses equal to equilibrium_rtol and constant over a window); after every probe_every
 //      increments a copy of the network is decompressed stepwise to find the strain it keeps at zero stress
-//      (a strain is fully recovered when that residual is below recovery_tolerance);
+//      (a strain is fully recovered when that residual equals the first, smallest probe's within
+//      recovery_tolerance);
 //   3. loading continues beyond the offset yield strain, then the walls close at V0 to the next target phi.
 // The run produces raw measurements (stress-strain points, probes, contact numbers, positions, per-contact elastic
 // energies before and after the first increment); gelmech::analysis turns them into moduli, yield points,
@@ -75,7 +76,7 @@ struct probe {
   double from_strain = 0;
   std::vector<stress_point> unloading;  ///< first point: the loaded state itself
   double residual_strain = 0;           ///< strain at zero stress (linear interpolation), NaN if never reached
-  bool recovered = false;               ///< |residual - zero-stress strain of the loading line| <= recovery_tolerance
+  bool recovered = false;               ///< |residual - the first probe's residual| <= recovery_tolerance
 };
 
 /// Elastic energy of one contact (normal, tangential, rolling springs).
@@ -447,9 +448,12 @@ class consolidation {
       const bool probing = m.probes.size() < 2 || m.probes[m.probes.size() - 1].recovered ||
                            m.probes[m.probes.size() - 2].recovered;
       if (sc_.probe_every > 0 && k % sc_.probe_every == 0 && probing) {
-        // Zero-stress strain of the loading line so far: the relaxed state keeps a small stress.
+        // The elastic baseline: the residual strain of the first (smallest) probe. Unloading branches of an
+        // elastic state end at a zero-stress strain slightly off the loading origin (a reversible softening near
+        // zero stress), the same for every amplitude until the network yields (docs/reproduction.md).
         const double e0 = modulus > 0 ? -m.loading.front().sigma() / modulus : 0.0;
-        m.probes.push_back(decompress(h_ref, strain, e0));
+        const bool first = m.probes.empty() || !std::isfinite(m.probes.front().residual_strain);
+        m.probes.push_back(decompress(h_ref, strain, first ? e0 : m.probes.front().residual_strain, first));
       }
       done_ = start + share * double(k) / double(max_inc);
       report("test at phi " + short_number(m.phi_target) + ", strain " +
@@ -470,14 +474,14 @@ class consolidation {
   }
 
   // A copy of the loaded network unloads in steps until its stress falls to zero.
-  probe decompress(double h_ref, double strain, double strain_zero) const {
+  probe decompress(double h_ref, double strain, double baseline, bool first) const {
     probe pr;
     pr.from_strain = strain;
     system_type s = *sys_;
     pr.unloading.push_back(hold(s, strain));  // the loaded state (already at equilibrium: one window)
     double e = strain;
     pr.residual_strain = std::numeric_limits<double>::quiet_NaN();
-    const double floor_strain = strain_zero - strain;  // far enough: an elastic network crosses zero near strain_zero
+    const double floor_strain = baseline - 2 * strain;  // far enough: an elastic branch crosses zero near baseline
     while (e > floor_strain) {
       // Steps of unload_increment, or of a sixth of the amplitude when that is larger (about six holds a probe).
       const double de = std::min(std::max(sc_.unload_increment, strain / 6), e - floor_strain);
@@ -492,8 +496,8 @@ class consolidation {
         break;
       }
     }
-    pr.recovered =
-        std::isfinite(pr.residual_strain) && std::abs(pr.residual_strain - strain_zero) <= sc_.recovery_tolerance;
+    pr.recovered = std::isfinite(pr.residual_strain) &&
+                   (first || std::abs(pr.residual_strain - baseline) <= sc_.recovery_tolerance);
     return pr;
   }
 };

@@ -177,9 +177,9 @@ inline phi_properties evaluate_phi(const phi_measurement& m, const run_output& r
     for (const auto& pr : m.probes) {
       if (!std::isfinite(pr.residual_strain)) break;
       amp.push_back(pr.from_strain);
-      // Residual relative to the loading line's own zero-stress strain: the relaxed state keeps a small stress
-      // (relax_stress), so an elastic branch returns to -b/E, not to 0.
-      res.push_back(pr.residual_strain - (std::isfinite(p.strain_zero) ? p.strain_zero : 0.0));
+      // Residual relative to the elastic baseline, the first (smallest) probe's residual: unloading branches of
+      // an elastic state end a little off the loading origin, at the same strain for every amplitude.
+      res.push_back(pr.residual_strain - m.probes.front().residual_strain);
       st.push_back(pr.unloading.front().sigma());
     }
     if (!amp.empty()) {
