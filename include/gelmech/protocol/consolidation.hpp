@@ -257,8 +257,9 @@ class consolidation {
   }
 
   // Compression stresses of the two walls [k_n / D]: positive when the network pushes the walls apart.
-  std::pair<double, double> wall_stresses() const {
-    const auto& f = sys_->state().f;
+  std::pair<double, double> wall_stresses() const { return wall_stresses(*sys_); }
+  std::pair<double, double> wall_stresses(const system_type& s) const {
+    const auto& f = s.state().f;
     double top = 0, bot = 0;
     for (std::size_t i : top_) top += f[3 * i + 2];
     for (std::size_t i : bottom_) bot += f[3 * i + 2];
@@ -347,17 +348,10 @@ class consolidation {
     p.strain = strain;
     const auto window = static_cast<std::uint64_t>(sc_.equilibrium_window);
     double last = std::numeric_limits<double>::quiet_NaN();
-    const auto stresses = [&]() {
-      const auto& f = s.state().f;
-      double top = 0, bot = 0;
-      for (std::size_t i : top_) top += f[3 * i + 2];
-      for (std::size_t i : bottom_) bot += f[3 * i + 2];
-      return std::pair<double, double>{top / (side_ * side_), -bot / (side_ * side_)};
-    };
     while (p.hold_steps < static_cast<std::uint64_t>(sc_.max_hold_steps)) {
       s.run(window);
       p.hold_steps += window;
-      const auto [top, bot] = stresses();
+      const auto [top, bot] = wall_stresses(s);
       const double mean = 0.5 * (top + bot);
       const double tol = sc_.equilibrium_rtol * std::abs(mean) + sc_.equilibrium_atol;
       p.sigma_top = top;
