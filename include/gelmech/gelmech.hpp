@@ -3,3 +3,4 @@
 
 #include "gelmech/contact.hpp"
 #include "gelmech/core.hpp"
+#include "gelmech/io.hpp"
