@@ -1,0 +1,7 @@
+# DEM benchmarks: the seed's gel scene against LAMMPS (gelmech-gel-prep, bench_dem_gel, compare_lammps.py;
+# see docs/performance.md) and Google Benchmark microbenchmarks of the kernels (bench_dem_kernels).
+find_package(CLI11 CONFIG REQUIRED)
+
+add_executable(gelmech-gel-prep gel_prep.cpp)
+target_link_libraries(gelmech-gel-prep PRIVATE gelmech::dem CLI11::CLI11)
+add_dependencies(bench gelmech-gel-prep)
