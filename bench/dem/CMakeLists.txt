@@ -5,3 +5,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_executable(gelmech-gel-prep gel_prep.cpp)
 target_link_libraries(gelmech-gel-prep PRIVATE gelmech::dem CLI11::CLI11)
 add_dependencies(bench gelmech-gel-prep)
+
+add_executable(bench_dem_gel bench_dem_gel.cpp)
+target_link_libraries(bench_dem_gel PRIVATE gelmech::dem CLI11::CLI11)
+add_dependencies(bench bench_dem_gel)

@@ -1,0 +1,148 @@
+// bench_dem_gel: times gelmech on the seed's gel state (a LAMMPS data file from gelmech-gel-prep) for a window of
+// steps, the walls moving on at +-V0 and the Langevin thermostat on, as gel.in's timing windows. Prints one
+// RESULT line per run (parsed by compare_lammps.py) and the median over the repetitions per thread count.
+// ns per particle-step counts every particle, free and wall, as LAMMPS' "atoms".
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include "gel_scene.hpp"
+
+using namespace gelmech_bench;
+
+namespace {
+
+struct result {
+  int threads;
+  double seconds, ns_per_particle_step, z_start, z_end, rebuild_ms;
+  std::size_t steps, particles, rebuilds;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+template <class Law, class Thermostat>
+result run_one(const scene& s, const typename Law::params& lp, const gel_parameters& g, Thermostat th, int threads,
+               std::size_t steps, int sort_every, bool time_rebuild) {
+#if defined(_OPENMP)
+  omp_set_num_threads(threads);
+#endif
+  using clock = std::chrono::steady_clock;
+  gelmech::dem::system<Law, Thermostat> sys(s.particles, s.box, lp, make_settings(g, sort_every), std::move(th));
+  sys.set_group_velocity(1, {0, 0, g.V0});
+  sys.set_group_velocity(2, {0, 0, -g.V0});
+  result r{};
+  r.threads = threads;
+  r.steps = steps;
+  r.particles = s.particles.size();
+  r.z_start = mean_coordination(sys);
+  const std::size_t b0 = sys.rebuilds();
+  const auto t0 = clock::now();
+  sys.run(steps);
+  const auto t1 = clock::now();
+  r.seconds = std::chrono::duration<double>(t1 - t0).count();
+  r.ns_per_particle_step = 1e9 * r.seconds / (double(steps) * double(r.particles));
+  r.rebuilds = sys.rebuilds() - b0;
+  r.z_end = mean_coordination(sys);
+  if (time_rebuild) {  // one forced rebuild (wrap + bin + list + transpose + history transfer), median of 5
+    std::vector<double> t;
+    for (int k = 0; k < 5; ++k) {
+      const auto a = clock::now();
+      sys.rebuild();
+      t.push_back(1e3 * std::chrono::duration<double>(clock::now() - a).count());
+    }
+    r.rebuild_ms = median(t);
+  }
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Times gelmech on the gel state of a LAMMPS data file (gelmech-gel-prep)."};
+  std::string data;
+  std::size_t steps = 5000;
+  std::vector<int> threads{1, 2};
+  int reps = 3, sort_every = 0;
+  std::string law = "seed";
+  bool no_thermostat = false, time_rebuild = false;
+  double V0 = 0;
+  gel_parameters g;
+  app.add_option("data", data, "gel data file (gelmech-gel-prep)")->required()->check(CLI::ExistingFile);
+  app.add_option("-n,--steps", steps, "steps per timed window")->capture_default_str();
+  app.add_option("-t,--threads", threads, "OpenMP thread counts, interleaved within each repetition")->delimiter(',')->capture_default_str();
+  app.add_option("-r,--reps", reps, "repetitions")->capture_default_str();
+  app.add_option("--law", law, "seed (contact::seed_law) or lammps (contact::lammps_law: gel.in's model exactly)")
+      ->check(CLI::IsMember({"seed", "lammps"}))->capture_default_str();
+  app.add_option("--V0", V0, "wall speed [D/t], kT = (0.6 V0)^2; default: the walls' speed in the data file");
+  app.add_option("--skin", g.skin, "neighbour skin [D]")->capture_default_str();
+  app.add_option("--seed", g.seed, "Langevin seed")->capture_default_str();
+  app.add_option("--sort-every", sort_every, "spatial sort every this many rebuilds (0 = never)")->capture_default_str();
+  app.add_flag("--no-thermostat", no_thermostat, "no Langevin thermostat (to isolate its cost)");
+  app.add_flag("--time-rebuild", time_rebuild, "also time one forced neighbour rebuild after each window");
+  CLI11_PARSE(app, argc, argv);
+
+  scene s = load(data);
+  if (V0 <= 0) {
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+      if (s.particles.group[i] == 1) {
+        V0 = s.particles.v[3 * i + 2];
+        break;
+      }
+  }
+  if (!(V0 > 0)) {
+    std::fprintf(stderr, "bench_dem_gel: no wall speed in %s: pass --V0\n", data.c_str());
+    return 1;
+  }
+  g.V0 = V0;
+  const auto pk = packing_of(s.particles, s.box);
+  std::printf("# bench_dem_gel: %s\n#   %s\n#   N = %zu (%zu free + %zu wall), phi = %.4f, law = %s, thermostat = %s, V0 = %g, "
+              "kT = %.6g, dt = %g, skin = %g, sort_every = %d, steps = %zu, reps = %d\n",
+              data.c_str(), s.title.c_str(), s.particles.size(), pk.n_free, s.particles.size() - pk.n_free, pk.phi,
+              law.c_str(), no_thermostat ? "none" : "langevin", g.V0, g.kT(), g.dt, g.skin, sort_every, steps, reps);
+  std::fflush(stdout);
+
+  std::map<int, std::vector<result>> all;
+  for (int rep = 1; rep <= reps; ++rep)
+    for (int t : threads) {
+      result r;
+      if (law == "seed") {
+        r = no_thermostat ? run_one<seed_law>(s, seed_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild)
+                          : run_one<seed_law>(s, seed_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild);
+      } else {
+        r = no_thermostat ? run_one<lammps_law>(s, lammps_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild)
+                          : run_one<lammps_law>(s, lammps_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild);
+      }
+      std::printf("RESULT law=%s thermostat=%s threads=%d rep=%d steps=%zu particles=%zu seconds=%.6f "
+                  "ns_per_particle_step=%.3f z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f\n",
+                  law.c_str(), no_thermostat ? "none" : "langevin", r.threads, rep, r.steps, r.particles, r.seconds,
+                  r.ns_per_particle_step, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms);
+      std::fflush(stdout);
+      all[t].push_back(r);
+    }
+  std::printf("# %7s %22s %10s %10s %8s %8s\n", "threads", "median ns/particle-step", "min", "max", "z", "rebuilds");
+  for (const auto& [t, rs] : all) {
+    std::vector<double> ns, z, nb;
+    for (const auto& r : rs) {
+      ns.push_back(r.ns_per_particle_step);
+      z.push_back(0.5 * (r.z_start + r.z_end));
+      nb.push_back(double(r.rebuilds));
+    }
+    std::printf("# %7d %22.1f %10.1f %10.1f %8.3f %8.0f\n", t, median(ns), *std::min_element(ns.begin(), ns.end()),
+                *std::max_element(ns.begin(), ns.end()), median(z), median(nb));
+  }
+  return 0;
+}
