@@ -9,3 +9,5 @@ add_dependencies(bench gelmech-gel-prep)
 add_executable(bench_dem_gel bench_dem_gel.cpp)
 target_link_libraries(bench_dem_gel PRIVATE gelmech::dem CLI11::CLI11)
 add_dependencies(bench bench_dem_gel)
+
+gelmech_add_bench(bench_dem_kernels SOURCES bench_dem_kernels.cpp LIBS gelmech::dem)
