@@ -38,6 +38,8 @@ struct settings {
   int sort_every = 0;                ///< spatially sort the particle arrays every this many rebuilds (0: never).
                                      ///< Sorting reorders state(): look particles up with index_of(id).
   Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
+  int threads = 0;                   ///< OpenMP threads (0: the OpenMP default, e.g. OMP_NUM_THREADS)
+  std::size_t parallel_threshold = 4096;  ///< fewer particles than this run serially (fork/join would dominate)
 };
 
 /// Extra-force hook that does nothing (the default of step()).
@@ -68,6 +70,9 @@ class system {
     for (int k = 0; k < 3; ++k) require_finite(where, "gravity", set_.gravity[k]);
     check_ids();
     check_time_step();
+    if (set_.threads < 0) throw_invalid_argument(where, "threads", set_.threads, "must be >= 0");
+    nt_ = set_.threads > 0 ? set_.threads : detail::max_threads();
+    par_ = p_.size() >= set_.parallel_threshold && nt_ > 1;
     precompute_integration_factors();
     x0_ = p_.x;
     step0_.assign(p_.size(), 0);
@@ -82,7 +87,7 @@ class system {
   /// for the first half kick.
   template <class Extra = no_extra_forces>
   void setup(Extra&& extra = Extra{}) {
-    compute_forces<false>(extra);
+    compute_forces<false, false>(extra);
   }
 
   /// One velocity-Verlet step. `extra(system&)` may add external forces after the contact forces (before the
@@ -92,8 +97,12 @@ class system {
     ++step_;
     initial_integrate();
     if (max_displacement2_ > Real(0.25) * set_.skin * set_.skin) rebuild();
-    compute_forces<true>(extra);
-    final_integrate();
+    if constexpr (std::is_same_v<std::decay_t<Extra>, no_extra_forces>) {
+      compute_forces<true, true>(extra);  // the second half kick fused into the gather pass
+    } else {
+      compute_forces<true, false>(extra);
+      final_integrate();
+    }
   }
 
   template <class Extra = no_extra_forces>
@@ -149,7 +158,7 @@ class system {
     history_j_.swap(old_history_j_);
     active_.swap(old_active_);
     nl_.builds = old_nl_.builds;
-    nl_.build(p_, box_, set_.skin);
+    nl_.build(p_, box_, set_.skin, nt_, par_);
     const std::size_t e = nl_.entries();
     history_.assign(e * history_size, Real(0));
     if constexpr (two_sided) history_j_.assign(e * history_size, Real(0));
@@ -253,6 +262,8 @@ class system {
   std::unordered_map<std::int64_t, std::size_t> index_;
   std::array<std::array<Real, 3>, 27> shift_table_{};
   Real max_displacement2_ = 0;
+  int nt_ = 1;        // OpenMP threads of this system
+  bool par_ = false;  // run the loops in parallel
   std::uint64_t step_ = 0;
 
   void check_ids() {
@@ -386,7 +397,7 @@ class system {
     old_index.reserve(old_ids_.size());
     for (std::size_t k = 0; k < old_ids_.size(); ++k) old_index.emplace(old_ids_[k], static_cast<std::uint32_t>(k));
     const std::size_t n = p_.size();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const auto it = old_index.find(p_.id[i]);
@@ -466,7 +477,7 @@ class system {
     const std::size_t n = p_.size();
     const Real dt = set_.dt;
     Real maxd2 = 0;
-    GELMECH_OMP(omp parallel for schedule(static) reduction(max : maxd2))
+    GELMECH_OMP(omp parallel for schedule(static) reduction(max : maxd2) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       Real* x = &p_.x[3 * i];
@@ -496,7 +507,7 @@ class system {
 
   void final_integrate() {
     const std::size_t n = p_.size();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       if (p_.mode[i] != motion::free) continue;
@@ -511,7 +522,7 @@ class system {
 
   // Contact forces (rows in parallel), then per particle: gather the partner side, gravity, user forces and
   // the thermostat. Update = false is the engines' setup evaluation (history not advanced).
-  template <bool Update, class Extra>
+  template <bool Update, bool FinalKick, class Extra>
   void compute_forces(Extra& extra) {
     const std::size_t n = p_.size();
     const view q = make_view();
@@ -523,7 +534,7 @@ class system {
     const std::uint32_t* const offsets = nl_.offsets.data();
     const std::uint32_t* const partner = nl_.partner.data();
     const std::uint8_t* const shift = nl_.shift.data();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       vec3 fi = vec3::Zero(), ti = vec3::Zero();
@@ -583,12 +594,15 @@ class system {
     // in between) the thermostat in the same pass.
     const bool has_gravity = set_.gravity[0] != 0 || set_.gravity[1] != 0 || set_.gravity[2] != 0;
     const Real g[3] = {set_.gravity[0], set_.gravity[1], set_.gravity[2]};
-    constexpr bool fuse_thermostat = Thermostat::present && Update && std::is_same_v<std::decay_t<Extra>, no_extra_forces>;
+    constexpr bool fuse_thermostat =
+        Thermostat::present && Update && std::is_same_v<std::decay_t<Extra>, no_extra_forces>;
+    static_assert(!FinalKick || std::is_same_v<std::decay_t<Extra>, no_extra_forces>,
+                  "the final kick is fused only when no user forces come after the gather");
     if constexpr (Thermostat::present && Update) thermo_.begin_step(set_.dt, step_);
     const std::uint32_t* const t_offsets = nl_.t_offsets.data();
     const std::uint32_t* const t_entry = nl_.t_entry.data();
     const motion* const mode = p_.mode.data();
-    GELMECH_OMP(omp parallel for schedule(static))
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       Real* f = F + 3 * i;
@@ -604,11 +618,20 @@ class system {
         if (has_gravity)
           for (int d = 0; d < 3; ++d) f[d] += q.mass[i] * g[d];
         if constexpr (fuse_thermostat) apply_thermostat(i);
+        if constexpr (FinalKick) {
+          Real* v = p_.v.data() + 3 * i;
+          Real* w = p_.omega.data() + 3 * i;
+          const Real dtfm = dtfm_[i], dtirot = dtirot_[i];
+          for (int d = 0; d < 3; ++d) {
+            v[d] += dtfm * f[d];
+            w[d] += dtirot * t[d];
+          }
+        }
       }
     }
     extra(*this);
     if constexpr (Thermostat::present && Update && !fuse_thermostat) {
-      GELMECH_OMP(omp parallel for schedule(static))
+      GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
       for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
         const auto i = static_cast<std::size_t>(ii);
         if (mode[i] == motion::free) apply_thermostat(i);
