@@ -15,6 +15,16 @@
 #include <omp.h>
 #endif
 
+#if defined(__has_include)
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // profile only the timed window: valgrind --tool=callgrind --instr-atstart=no
+#endif
+#endif
+#ifndef CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
 #include "gel_scene.hpp"
 
 using namespace gelmech_bench;
@@ -24,7 +34,7 @@ namespace {
 struct result {
   int threads;
   double seconds, ns_per_particle_step, z_start, z_end, rebuild_ms;
-  std::size_t steps, particles, rebuilds;
+  std::size_t steps, particles, rebuilds, entries, contacts;
 };
 
 double median(std::vector<double> v) {
@@ -49,9 +59,15 @@ result run_one(const scene& s, const typename Law::params& lp, const gel_paramet
   r.steps = steps;
   r.particles = s.particles.size();
   r.z_start = mean_coordination(sys);
+  r.entries = sys.neighbors().entries();
+  std::size_t contacts = 0;
+  for (int z : sys.contact_numbers()) contacts += std::size_t(z);
+  r.contacts = contacts / 2;
   const std::size_t b0 = sys.rebuilds();
   const auto t0 = clock::now();
+  CALLGRIND_START_INSTRUMENTATION;
   sys.run(steps);
+  CALLGRIND_STOP_INSTRUMENTATION;
   const auto t1 = clock::now();
   r.seconds = std::chrono::duration<double>(t1 - t0).count();
   r.ns_per_particle_step = 1e9 * r.seconds / (double(steps) * double(r.particles));
@@ -127,9 +143,9 @@ int main(int argc, char** argv) {
                           : run_one<lammps_law>(s, lammps_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild);
       }
       std::printf("RESULT law=%s thermostat=%s threads=%d rep=%d steps=%zu particles=%zu seconds=%.6f "
-                  "ns_per_particle_step=%.3f z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f\n",
+                  "ns_per_particle_step=%.3f z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f entries=%zu contacts=%zu\n",
                   law.c_str(), no_thermostat ? "none" : "langevin", r.threads, rep, r.steps, r.particles, r.seconds,
-                  r.ns_per_particle_step, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms);
+                  r.ns_per_particle_step, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms, r.entries, r.contacts);
       std::fflush(stdout);
       all[t].push_back(r);
     }

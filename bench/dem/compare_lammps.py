@@ -23,6 +23,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -36,6 +37,16 @@ REPO = os.path.dirname(os.path.dirname(HERE))
 def loadavg():
     with open("/proc/loadavg") as f:
         return " ".join(f.read().split()[:3])
+
+
+def cpu_seconds():
+    """(busy CPU seconds of the whole machine, CPU seconds of our finished children) so far: their difference over
+    a run is the CPU that other processes used meanwhile (what the load average cannot separate from ours)."""
+    with open("/proc/stat") as f:
+        v = [int(x) for x in f.readline().split()[1:]]
+    busy = (sum(v[:8]) - v[3] - v[4]) / os.sysconf("SC_CLK_TCK")  # all but idle and iowait (guest is in user)
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return busy, ru.ru_utime + ru.ru_stime
 
 
 def write_table(path, F0):
@@ -168,6 +179,8 @@ def main():
         k = (rep - 1) % len(jobs)
         for code, par, pol in jobs[k:] + jobs[:k]:
             load0 = loadavg()
+            busy0, ours0 = cpu_seconds()
+            t0 = time.time()
             if code == "LAMMPS":
                 log = os.path.join(work, "lmp_np%d_r%d.log" % (par, rep))
                 cmd = ([lmp] if par == 1 else mpi + [lmp]) + ["-in", lmp_in, "-log", log, "-screen", "none"] + lmp_vars
@@ -183,11 +196,15 @@ def main():
                     env["OMP_WAIT_POLICY"] = pol
                 out, _ = run(cmd, work, env, os.path.join(work, "gelmech_%s_t%d%s_r%d.log" % (law, par, pol, rep)))
                 r = parse_gelmech(out)
-            r.update(code=code, par=par, policy=pol, rep=rep, load_before=load0, load_after=loadavg())
+            busy1, ours1 = cpu_seconds()
+            wall = time.time() - t0
+            r.update(code=code, par=par, policy=pol, rep=rep, load_before=load0, load_after=loadavg(),
+                     others_cores=max(0.0, (busy1 - busy0) - (ours1 - ours0)) / wall, our_cores=(ours1 - ours0) / wall)
             results.append(r)
-            print("  rep %d  %-15s %d %-9s %-8s: %8.1f ns/particle-step  (%.1f s, z %.3f -> %.3f, %d rebuilds, load %s)"
+            print("  rep %d  %-15s %d %-9s %-8s: %8.1f ns/particle-step  (%.1f s, z %.3f -> %.3f, %d rebuilds, "
+                  "load %s, other processes %.2f cores)"
                   % (rep, code, par, "rank(s)" if code == "LAMMPS" else "thread(s)", pol, r["ns_per_particle_step"],
-                     r["seconds"], r["z_start"], r["z_end"], r["rebuilds"], r["load_after"]), flush=True)
+                     r["seconds"], r["z_start"], r["z_end"], r["rebuilds"], r["load_after"], r["others_cores"]), flush=True)
 
     def sel(code, par, pol):
         return [r for r in results if r["code"] == code and r["par"] == par and r["policy"] == pol]
@@ -198,8 +215,9 @@ def main():
 
     lines = []
     out = lines.append
-    out("| code | ranks/threads | OMP_WAIT_POLICY | runs (ns/particle-step) | **median** | z start -> end | rebuilds | LAMMPS breakdown (Pair / Neigh / Comm / Modify / Other, ns) |")
-    out("|---|---|---|---|---|---|---|---|")
+    out("| code | ranks/threads | OMP_WAIT_POLICY | runs (ns/particle-step) | **median** | z start -> end | rebuilds | "
+        "other processes (cores, median) | LAMMPS breakdown (Pair / Neigh / Comm / Modify / Other, ns) |")
+    out("|---|---|---|---|---|---|---|---|---|")
     for code, par, pol in jobs:
         rs = sel(code, par, pol)
         runs = ", ".join("%.1f" % r["ns_per_particle_step"] for r in rs)
@@ -208,9 +226,9 @@ def main():
             f = 1e9 / (rs[0]["steps"] * rs[0]["particles"])
             br = " / ".join("%.0f" % (statistics.median([r[k] for r in rs]) * f) for k in ["Pair", "Neigh", "Comm", "Modify", "Other"])
         name = code if code == "LAMMPS" else "gelmech (%s law)" % code.split(":")[1]
-        out("| %s | %d | %s | %s | **%.1f** | %.3f -> %.3f | %d | %s |" % (
+        out("| %s | %d | %s | %s | **%.1f** | %.3f -> %.3f | %d | %.2f | %s |" % (
             name, par, pol or "-", runs, med(code, par, pol), rs[0]["z_start"], statistics.median([r["z_end"] for r in rs]),
-            statistics.median([r["rebuilds"] for r in rs]), br))
+            statistics.median([r["rebuilds"] for r in rs]), statistics.median([r["others_cores"] for r in rs]), br))
     out("")
     g1 = "gelmech:" + laws[0]
     out("| ratio | value | target |")
