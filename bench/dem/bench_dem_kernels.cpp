@@ -81,6 +81,7 @@ pair_set make_pairs(std::size_t m, std::size_t history_size, std::uint64_t seed_
     s.rsq = s.r * s.r;
     s.radius_i = s.radius_j = 0.5;
     s.m_eff = 0.5;
+    s.r_eff = s.radius_i * s.radius_j / (s.radius_i + s.radius_j);  // as the kernel caches it per entry
     s.v_rel = 1e-3 * vec3(g(rng), g(rng), g(rng));
     s.omega_i = 1e-3 * vec3(g(rng), g(rng), g(rng));
     s.omega_j = 1e-3 * vec3(g(rng), g(rng), g(rng));

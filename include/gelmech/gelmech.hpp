@@ -3,4 +3,6 @@
 
 #include "gelmech/contact.hpp"
 #include "gelmech/core.hpp"
+#include "gelmech/dem.hpp"
 #include "gelmech/io.hpp"
+#include "gelmech/theory.hpp"
