@@ -4,7 +4,10 @@
 // ns per particle-step counts every particle, free and wall, as LAMMPS' "atoms".
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,9 +36,39 @@ namespace {
 
 struct result {
   int threads;
-  double seconds, ns_per_particle_step, z_start, z_end, rebuild_ms;
+  double seconds, cpu_seconds, ns_per_particle_step, z_start, z_end, rebuild_ms;
   std::size_t steps, particles, rebuilds, entries, contacts;
+  std::uint64_t state_hash;
 };
+
+/// FNV-1a over the bytes of the final positions, velocities and spins in id order: equal hashes = the same
+/// trajectory bit for bit (how an optimisation of the kernel shows that it did not change results).
+template <class Particles>
+std::uint64_t state_hash(const Particles& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&](const double* a) {
+    unsigned char bytes[3 * sizeof(double)];
+    std::memcpy(bytes, a, sizeof bytes);
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  };
+  for (std::size_t i : order) {
+    add(&p.x[3 * i]);
+    add(&p.v[3 * i]);
+    add(&p.omega[3 * i]);
+  }
+  return h;
+}
+
+/// CPU time of the whole process (all threads) [s]: beside the wall time, the work done, which other processes
+/// on a shared machine inflate less than they inflate the wall time.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -64,15 +97,18 @@ result run_one(const scene& s, const typename Law::params& lp, const gel_paramet
   for (int z : sys.contact_numbers()) contacts += std::size_t(z);
   r.contacts = contacts / 2;
   const std::size_t b0 = sys.rebuilds();
+  const double c0 = process_cpu_seconds();
   const auto t0 = clock::now();
   CALLGRIND_START_INSTRUMENTATION;
   sys.run(steps);
   CALLGRIND_STOP_INSTRUMENTATION;
   const auto t1 = clock::now();
+  r.cpu_seconds = process_cpu_seconds() - c0;
   r.seconds = std::chrono::duration<double>(t1 - t0).count();
   r.ns_per_particle_step = 1e9 * r.seconds / (double(steps) * double(r.particles));
   r.rebuilds = sys.rebuilds() - b0;
   r.z_end = mean_coordination(sys);
+  r.state_hash = state_hash(sys.state());
   if (time_rebuild) {  // one forced rebuild (wrap + bin + list + transpose + history transfer), median of 5
     std::vector<double> t;
     for (int k = 0; k < 5; ++k) {
@@ -142,10 +178,11 @@ int main(int argc, char** argv) {
         r = no_thermostat ? run_one<lammps_law>(s, lammps_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild)
                           : run_one<lammps_law>(s, lammps_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild);
       }
-      std::printf("RESULT law=%s thermostat=%s threads=%d rep=%d steps=%zu particles=%zu seconds=%.6f "
-                  "ns_per_particle_step=%.3f z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f entries=%zu contacts=%zu\n",
-                  law.c_str(), no_thermostat ? "none" : "langevin", r.threads, rep, r.steps, r.particles, r.seconds,
-                  r.ns_per_particle_step, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms, r.entries, r.contacts);
+      std::printf("RESULT law=%s thermostat=%s threads=%d rep=%d steps=%zu particles=%zu seconds=%.6f cpu_seconds=%.6f "
+                  "ns_per_particle_step=%.3f z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f entries=%zu contacts=%zu state_hash=%016llx\n",
+                  law.c_str(), no_thermostat ? "none" : "langevin", r.threads, rep, r.steps, r.particles, r.seconds, r.cpu_seconds,
+                  r.ns_per_particle_step, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms, r.entries, r.contacts,
+                  static_cast<unsigned long long>(r.state_hash));
       std::fflush(stdout);
       all[t].push_back(r);
     }

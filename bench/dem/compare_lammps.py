@@ -13,7 +13,11 @@ list build and setup forces excluded). Prints a Markdown table (medians) and wri
 
 usage: compare_lammps.py [--build DIR] [--data FILE] [--steps 5000] [--reps 3] [--V0 2e-3] [--skin 0.1]
                          [--laws seed,lammps] [--wait-policies default,PASSIVE] [--work DIR] [--lmp lmp]
-                         [--mpirun mpirun] [--no-mpi]
+                         [--mpirun mpirun] [--no-mpi] [--extra-build native=build-native ...]
+
+Besides the wall time, each run's CPU time is reported (gelmech: CLOCK_PROCESS_CPUTIME_ID over the timed loop;
+LAMMPS: Loop time x "% CPU use" x ranks): on a machine shared with other work it is much less inflated than the
+wall time, so its ratio is the more stable estimate of the work each code does.
 
 OpenMP's wait policy matters on a shared machine: libgomp's threads spin at barriers by default and run many
 times slower when another process wants the core; --wait-policies times gelmech's multi-threaded runs once per
@@ -79,6 +83,9 @@ def parse_lammps_log(text):
     r["z_start"] = float(rows[0][2]) if rows else float("nan")
     r["z_end"] = float(rows[-1][2]) if rows else float("nan")
     r["ns_per_particle_step"] = 1e9 * r["seconds"] / (r["steps"] * r["particles"])
+    # "65.3% CPU use with 1 MPI tasks x 1 OpenMP threads": CPU time of the loop per rank over its wall time
+    cu = re.search(r"([\d.]+)% CPU use with (\d+) MPI tasks x (\d+) OpenMP threads", text)
+    r["cpu_seconds"] = r["seconds"] * float(cu.group(1)) / 100.0 * int(cu.group(2)) if cu else float("nan")
     return r
 
 
@@ -129,6 +136,9 @@ def main():
     ap.add_argument("--lmp", default="lmp")
     ap.add_argument("--mpirun", default="mpirun")
     ap.add_argument("--no-mpi", action="store_true", help="skip the 2-rank LAMMPS runs")
+    ap.add_argument("--extra-build", action="append", default=[], metavar="LABEL=DIR",
+                    help="also time the first law's bench_dem_gel of another build directory (e.g. native=build-native, "
+                    "configured with -DCMAKE_CXX_FLAGS=-march=native), 1 and 2 threads, interleaved with the rest")
     a = ap.parse_args()
 
     build = os.path.abspath(a.build)
@@ -138,6 +148,13 @@ def main():
     for exe in (bench, prep):
         if not os.access(exe, os.X_OK):
             sys.exit("%s not built: cmake --build %s --target bench_dem_gel gelmech-gel-prep" % (exe, build))
+    benches = {"": bench}
+    for eb in a.extra_build:
+        label, _, d = eb.partition("=")
+        exe = os.path.join(os.path.abspath(d), "bench", "dem", "bench_dem_gel")
+        if not label or not os.access(exe, os.X_OK):
+            sys.exit("--extra-build %s: expected LABEL=DIR with DIR/bench/dem/bench_dem_gel built" % eb)
+        benches[label] = exe
     lmp = shutil.which(a.lmp)
     if not lmp:
         sys.exit("LAMMPS (%s) not found" % a.lmp)
@@ -171,6 +188,9 @@ def main():
     jobs += [("gelmech:" + laws[0], 2, pol) for pol in policies]
     for law in laws[1:]:
         jobs += [("gelmech:" + law, 1, "")] + [("gelmech:" + law, 2, pol) for pol in policies]
+    for label in list(benches)[1:]:
+        code = "gelmech[%s]:%s" % (label, laws[0])
+        jobs += [(code, 1, "")] + [(code, 2, pol) for pol in policies]
 
     print("# data: %s\n# work: %s\n# steps %d, reps %d, V0 %g, skin %g; load average at start: %s"
           % (data, work, a.steps, a.reps, a.V0, a.skin, loadavg()), flush=True)
@@ -189,22 +209,25 @@ def main():
                     r = parse_lammps_log(f.read())
             else:
                 law = code.split(":", 1)[1]
-                cmd = [bench, data, "--steps", str(a.steps), "--threads", str(par), "--reps", "1", "--law", law,
+                label = code.split(":", 1)[0][len("gelmech["):-1] if code.startswith("gelmech[") else ""
+                cmd = [benches[label], data, "--steps", str(a.steps), "--threads", str(par), "--reps", "1", "--law", law,
                        "--V0", repr(a.V0), "--skin", repr(a.skin)]
                 env = dict(os.environ)
                 if pol and pol != "default":
                     env["OMP_WAIT_POLICY"] = pol
-                out, _ = run(cmd, work, env, os.path.join(work, "gelmech_%s_t%d%s_r%d.log" % (law, par, pol, rep)))
+                out, _ = run(cmd, work, env, os.path.join(work, "gelmech%s_%s_t%d%s_r%d.log" % (label, law, par, pol, rep)))
                 r = parse_gelmech(out)
             busy1, ours1 = cpu_seconds()
             wall = time.time() - t0
+            r["cpu_ns_per_particle_step"] = 1e9 * r["cpu_seconds"] / (r["steps"] * r["particles"])
             r.update(code=code, par=par, policy=pol, rep=rep, load_before=load0, load_after=loadavg(),
                      others_cores=max(0.0, (busy1 - busy0) - (ours1 - ours0)) / wall, our_cores=(ours1 - ours0) / wall)
             results.append(r)
-            print("  rep %d  %-15s %d %-9s %-8s: %8.1f ns/particle-step  (%.1f s, z %.3f -> %.3f, %d rebuilds, "
+            print("  rep %d  %-15s %d %-9s %-8s: %8.1f ns/particle-step, CPU %6.1f  (%.1f s, z %.3f -> %.3f, %d rebuilds, "
                   "load %s, other processes %.2f cores)"
                   % (rep, code, par, "rank(s)" if code == "LAMMPS" else "thread(s)", pol, r["ns_per_particle_step"],
-                     r["seconds"], r["z_start"], r["z_end"], r["rebuilds"], r["load_after"], r["others_cores"]), flush=True)
+                     r["cpu_ns_per_particle_step"], r["seconds"], r["z_start"], r["z_end"], r["rebuilds"], r["load_after"],
+                     r["others_cores"]), flush=True)
 
     def sel(code, par, pol):
         return [r for r in results if r["code"] == code and r["par"] == par and r["policy"] == pol]
@@ -215,43 +238,75 @@ def main():
 
     lines = []
     out = lines.append
-    out("| code | ranks/threads | OMP_WAIT_POLICY | runs (ns/particle-step) | **median** | z start -> end | rebuilds | "
-        "other processes (cores, median) | LAMMPS breakdown (Pair / Neigh / Comm / Modify / Other, ns) |")
-    out("|---|---|---|---|---|---|---|---|---|")
+    out("| code | ranks/threads | OMP_WAIT_POLICY | runs (ns/particle-step, wall) | **median** | spread (max-min)/median "
+        "| CPU ns/particle-step (median) | z start -> end | rebuilds | load avg 1 min (median, before runs) "
+        "| other processes (cores, median) | LAMMPS breakdown (Pair / Neigh / Comm / Modify / Other, ns) |")
+    out("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for code, par, pol in jobs:
         rs = sel(code, par, pol)
-        runs = ", ".join("%.1f" % r["ns_per_particle_step"] for r in rs)
+        ns = [r["ns_per_particle_step"] for r in rs]
+        runs = ", ".join("%.1f" % v for v in ns)
         br = ""
         if code == "LAMMPS":
             f = 1e9 / (rs[0]["steps"] * rs[0]["particles"])
             br = " / ".join("%.0f" % (statistics.median([r[k] for r in rs]) * f) for k in ["Pair", "Neigh", "Comm", "Modify", "Other"])
-        name = code if code == "LAMMPS" else "gelmech (%s law)" % code.split(":")[1]
-        out("| %s | %d | %s | %s | **%.1f** | %.3f -> %.3f | %d | %.2f | %s |" % (
-            name, par, pol or "-", runs, med(code, par, pol), rs[0]["z_start"], statistics.median([r["z_end"] for r in rs]),
-            statistics.median([r["rebuilds"] for r in rs]), statistics.median([r["others_cores"] for r in rs]), br))
+        if code == "LAMMPS":
+            name = code
+        elif code.startswith("gelmech["):
+            name = "gelmech (%s law, %s build)" % (code.split(":")[1], code.split(":")[0][len("gelmech["):-1])
+        else:
+            name = "gelmech (%s law)" % code.split(":")[1]
+        out("| %s | %d | %s | %s | **%.1f** | %.0f %% | %.1f | %.3f -> %.3f | %d | %.2f | %.2f | %s |" % (
+            name, par, pol or "-", runs, med(code, par, pol), 100.0 * (max(ns) - min(ns)) / statistics.median(ns),
+            med(code, par, pol, "cpu_ns_per_particle_step"), rs[0]["z_start"], statistics.median([r["z_end"] for r in rs]),
+            statistics.median([r["rebuilds"] for r in rs]),
+            statistics.median([float(r["load_before"].split()[0]) for r in rs]),
+            statistics.median([r["others_cores"] for r in rs]), br))
     out("")
     g1 = "gelmech:" + laws[0]
-    out("| ratio | value | target |")
-    out("|---|---|---|")
-    out("| LAMMPS 1 rank / gelmech (%s) 1 thread | **%.2f x** | >= 3 x |" % (laws[0], med("LAMMPS", 1) / med(g1, 1)))
+    cpu = "cpu_ns_per_particle_step"
+    out("| ratio | wall time (medians) | CPU time (medians) | target |")
+    out("|---|---|---|---|")
+    out("| LAMMPS 1 rank / gelmech (%s) 1 thread | **%.2f x** | %.2f x | >= 3 x |"
+        % (laws[0], med("LAMMPS", 1) / med(g1, 1), med("LAMMPS", 1, "", cpu) / med(g1, 1, "", cpu)))
     for pol in policies:
-        out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | **%.2f x** | >= 1.8 x |"
-            % (laws[0], pol, med(g1, 1) / med(g1, 2, pol)))
+        out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | **%.2f x** | (CPU time 2 threads / 1 thread: "
+            "%.2f) | >= 1.8 x |" % (laws[0], pol, med(g1, 1) / med(g1, 2, pol), med(g1, 2, pol, cpu) / med(g1, 1, "", cpu)))
     if not a.no_mpi:
         for pol in policies:
-            out("| LAMMPS 2 ranks / gelmech (%s) 2 threads, OMP_WAIT_POLICY %s | %.2f x | |"
-                % (laws[0], pol, med("LAMMPS", 2) / med(g1, 2, pol)))
-        out("| LAMMPS speed-up 1 -> 2 ranks | %.2f x | |" % (med("LAMMPS", 1) / med("LAMMPS", 2)))
+            out("| LAMMPS 2 ranks / gelmech (%s) 2 threads, OMP_WAIT_POLICY %s | %.2f x | %.2f x | |"
+                % (laws[0], pol, med("LAMMPS", 2) / med(g1, 2, pol), med("LAMMPS", 2, "", cpu) / med(g1, 2, pol, cpu)))
+        out("| LAMMPS speed-up 1 -> 2 ranks | %.2f x | | |" % (med("LAMMPS", 1) / med("LAMMPS", 2)))
     for law in laws[1:]:
         gl = "gelmech:" + law
-        out("| LAMMPS 1 rank / gelmech (%s) 1 thread | %.2f x | |" % (law, med("LAMMPS", 1) / med(gl, 1)))
+        out("| LAMMPS 1 rank / gelmech (%s) 1 thread | %.2f x | %.2f x | |"
+            % (law, med("LAMMPS", 1) / med(gl, 1), med("LAMMPS", 1, "", cpu) / med(gl, 1, "", cpu)))
         for pol in policies:
-            out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | |"
+            out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | | |"
                 % (law, pol, med(gl, 1) / med(gl, 2, pol)))
+    for label in list(benches)[1:]:
+        gl = "gelmech[%s]:%s" % (label, laws[0])
+        out("| LAMMPS 1 rank / gelmech (%s, %s build) 1 thread | %.2f x | %.2f x | |"
+            % (laws[0], label, med("LAMMPS", 1) / med(gl, 1), med("LAMMPS", 1, "", cpu) / med(gl, 1, "", cpu)))
+        for pol in policies:
+            out("| gelmech (%s, %s build) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | | |"
+                % (laws[0], label, pol, med(gl, 1) / med(gl, 2, pol)))
+    # the ratio within each repetition (both codes in the same minute of machine load)
+    per_rep = []
+    for rep in range(1, a.reps + 1):
+        l1 = [r for r in sel("LAMMPS", 1, "") if r["rep"] == rep]
+        g = [r for r in sel(g1, 1, "") if r["rep"] == rep]
+        if l1 and g:
+            per_rep.append(l1[0]["ns_per_particle_step"] / g[0]["ns_per_particle_step"])
+    if per_rep:
+        out("")
+        out("LAMMPS 1 rank / gelmech 1 thread within each repetition: %s (median %.2f x)."
+            % (", ".join("%.2f" % v for v in per_rep), statistics.median(per_rep)))
     out("")
     out("N = %d particles (free + wall), %d steps per run, %d interleaved repetitions, V0 = %g, skin = %g, dt = 0.05; "
-        "load average (1/5/15 min) at start %s, at end %s." % (results[0]["particles"], a.steps, a.reps, a.V0, a.skin,
-                                                               results[0]["load_before"], loadavg()))
+        "load average (1/5/15 min) at start %s, at end %s. gelmech binaries: %s." % (
+            results[0]["particles"], a.steps, a.reps, a.V0, a.skin, results[0]["load_before"], loadavg(),
+            ", ".join("%s%s" % (k + "=" if k else "", v) for k, v in benches.items())))
     text = "\n".join(lines)
     print()
     print(text)
