@@ -109,7 +109,8 @@ struct law {
   /// One contact (delta > 0): fills `out` and updates `history` (history_size Reals, zero for a new contact).
   /// Update = false computes the force from the stored history without advancing it (engines' step-0 setup).
   template <bool Update = true>
-  static void apply(const coeffs& c, const pair_state<real>& s, real* history, force_torque<real>& out) noexcept {
+  GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<real>& s, real* history,
+                                          force_torque<real>& out) noexcept {
     out = force_torque<real>{};
     Normal::apply(c.normal, s, out);
     if constexpr (Cohesion::present) Cohesion::apply(c.cohesion, s, out);

@@ -14,6 +14,14 @@
 #define GELMECH_NO_UNIQUE_ADDRESS
 #endif
 
+// Inlines a contact-law piece into the kernel's pair loop: GCC otherwise keeps the tangential piece (and with
+// it the composed law) as calls and passes the pair state and the force through memory.
+#if defined(__GNUC__) || defined(__clang__)
+#define GELMECH_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define GELMECH_ALWAYS_INLINE inline
+#endif
+
 namespace gelmech::contact::detail {
 
 /// Remove the component of h along the unit normal n.

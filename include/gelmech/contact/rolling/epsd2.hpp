@@ -47,8 +47,8 @@ struct epsd2 {
 
   /// cap = normal force bounding the rolling torque (>= 0). Update = false: evaluate without advancing.
   template <bool Update = true>
-  static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
-                    force_torque<Real>& out) noexcept {
+  GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
+                                          force_torque<Real>& out) noexcept {
     const Real l = lever(s);
     vec3<Real> m = Eigen::Map<const vec3<Real>>(history);
     if constexpr (Update || Convention::rolling_increment_at_setup) {

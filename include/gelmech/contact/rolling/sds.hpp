@@ -35,8 +35,8 @@ struct sds {
   }
   /// cap = normal force bounding the rolling force (>= 0). Update = false: evaluate without advancing.
   template <bool Update = true>
-  static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
-                    force_torque<Real>& out) noexcept {
+  GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
+                                          force_torque<Real>& out) noexcept {
     const Real reff = s.r_eff;
     const vec3<Real> vr = reff * (s.omega_i - s.omega_j).cross(s.n);
     const Real f_crit = c.mu_R * cap;

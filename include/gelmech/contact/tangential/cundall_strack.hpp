@@ -48,8 +48,8 @@ struct cundall_strack {
   /// Update = false evaluates the force from the stored spring without advancing or rewriting it (the engines'
   /// setup force computation at step 0).
   template <bool Update = true>
-  static void apply(const coeffs& c, const pair_state<Real>& s, Real damp_t, Real cap, Real* history,
-                    force_torque<Real>& out) noexcept {
+  GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<Real>& s, Real damp_t, Real cap,
+                                          Real* history, force_torque<Real>& out) noexcept {
     const vec3<Real> vt = slip_velocity(s);
     const Real f_crit = c.mu * cap;
     vec3<Real> h = Eigen::Map<const vec3<Real>>(history);
