@@ -489,28 +489,41 @@ class system {
   void initial_integrate() {
     const std::size_t n = p_.size();
     const Real dt = set_.dt;
+    const std::uint64_t step = step_;
+    // raw pointers, as in compute_forces: with the vectors GCC reloads five data pointers per particle
+    Real* const X = p_.x.data();
+    Real* const V = p_.v.data();
+    Real* const W = p_.omega.data();
+    const Real* const F = p_.f.data();
+    const Real* const T = p_.torque.data();
+    const Real* const XB = x_build_.data();
+    const Real* const X0 = x0_.data();
+    const Real* const dtfm_p = dtfm_.data();
+    const Real* const dtirot_p = dtirot_.data();
+    const std::uint64_t* const step0 = step0_.data();
+    const motion* const mode = p_.mode.data();
     Real maxd2 = 0;
     GELMECH_OMP(omp parallel for schedule(static) reduction(max : maxd2) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
-      Real* x = &p_.x[3 * i];
-      Real* v = &p_.v[3 * i];
-      if (p_.mode[i] == motion::free) {
-        const Real dtfm = dtfm_[i];
-        const Real dtirot = dtirot_[i];
+      Real* x = X + 3 * i;
+      Real* v = V + 3 * i;
+      if (mode[i] == motion::free) {
+        const Real dtfm = dtfm_p[i];
+        const Real dtirot = dtirot_p[i];
         for (int k = 0; k < 3; ++k) {
-          v[k] += dtfm * p_.f[3 * i + k];
+          v[k] += dtfm * F[3 * i + k];
           x[k] += dt * v[k];
-          p_.omega[3 * i + k] += dtirot * p_.torque[3 * i + k];
+          W[3 * i + k] += dtirot * T[3 * i + k];
         }
-      } else if (p_.mode[i] == motion::prescribed) {
+      } else if (mode[i] == motion::prescribed) {
         // absolute, as LAMMPS' fix move: no accumulation of rounding over long runs
-        const Real elapsed = Real(step_ - step0_[i]) * dt;
-        for (int k = 0; k < 3; ++k) x[k] = x0_[3 * i + k] + v[k] * elapsed;
+        const Real elapsed = Real(step - step0[i]) * dt;
+        for (int k = 0; k < 3; ++k) x[k] = X0[3 * i + k] + v[k] * elapsed;
       }
       Real d2 = 0;
       for (int k = 0; k < 3; ++k) {
-        const Real d = x[k] - x_build_[3 * i + k];
+        const Real d = x[k] - XB[3 * i + k];
         d2 += d * d;
       }
       maxd2 = std::max(maxd2, d2);
