@@ -4,6 +4,9 @@
 //                           absent (`none`) pieces and the composition cost nothing;
 //   neighbor_build/<N>      cell list + half list + transpose on a dense synthetic state;
 //   system_step/<N>         one full step (seed law + Langevin) of the synthetic state;
+//   integrate/<N>           one step of the same spheres spread to spacing 2 D (no contacts, no thermostat): the
+//                           velocity-Verlet kicks and drift, the displacement check and the empty pair and gather
+//                           passes, i.e. what a step costs beyond the contacts and the noise;
 //   gel_step/<N>, gel_neighbor_build/<N>   the same on the gel state, with --gel=<data file> (gelmech-gel-prep).
 // Synthetic state: a simple cubic lattice of unit spheres (spacing 1, jitter +-0.004 per coordinate), periodic in
 // x and y: about half the lattice bonds overlap (by up to 0.008), z ~ 3 as in the gel.
@@ -220,6 +223,34 @@ void system_step(benchmark::State& st, const gelmech_bench::scene& s, bool walls
   st.counters["threads"] = gm::dem::detail::max_threads();
 }
 
+/// The lattice with spacing 2 D (no overlaps, neighbour rows empty at skin 0.1), small random velocities.
+gelmech_bench::scene dilute_lattice_of_size(std::size_t n) {
+  auto s = lattice_of_size(n);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<R> g(0, 1e-3);
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      s.particles.x[3 * i + k] *= 2;
+      s.particles.v[3 * i + k] = g(rng);
+    }
+  }
+  for (int k = 0; k < 3; ++k) s.box.hi[k] = s.box.lo[k] + 2 * s.box.length(k);
+  return s;
+}
+
+void BM_integrate(benchmark::State& st) {
+  const auto s = dilute_lattice_of_size(std::size_t(st.range(0)));
+  gelmech_bench::gel_parameters g;
+  gm::dem::system<seed> sys(s.particles, s.box, gelmech_bench::seed_params(g), gelmech_bench::make_settings(g, 0));
+  const std::size_t b0 = sys.rebuilds();
+  for (auto _ : st) sys.step();
+  st.counters["particle-steps/s"] =
+      benchmark::Counter(double(s.particles.size()) * double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["entries/particle"] = double(sys.neighbors().entries()) / double(s.particles.size());
+  st.counters["rebuilds/step"] = double(sys.rebuilds() - b0) / double(st.iterations());
+  st.counters["threads"] = gm::dem::detail::max_threads();
+}
+
 void BM_neighbor_build(benchmark::State& st) { neighbor_build(st, lattice_of_size(std::size_t(st.range(0)))); }
 void BM_system_step(benchmark::State& st) { system_step(st, lattice_of_size(std::size_t(st.range(0))), false); }
 
@@ -239,6 +270,7 @@ GELMECH_LAW_BENCH("seed", seed);
 GELMECH_LAW_BENCH("lammps", lammps);
 BENCHMARK(BM_neighbor_build)->Name("BM_dem_neighbor_build")->Arg(4096)->Arg(20480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_system_step)->Name("BM_dem_system_step")->Arg(4096)->Arg(20480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_integrate)->Name("BM_dem_integrate")->Arg(4096)->Arg(20480)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   // --gel=<data file>: also benchmark the gel state (neighbour build and full steps with the walls moving)
