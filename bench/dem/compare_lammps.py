@@ -14,6 +14,7 @@ list build and setup forces excluded). Prints a Markdown table (medians) and wri
 usage: compare_lammps.py [--build DIR] [--data FILE] [--steps 5000] [--reps 3] [--V0 2e-3] [--skin 0.1]
                          [--laws seed,lammps] [--wait-policies default,PASSIVE] [--work DIR] [--lmp lmp]
                          [--mpirun mpirun] [--no-mpi] [--extra-build native=build-native ...]
+       compare_lammps.py --summarize <work>/results.json [--max-others 0.2]
 
 Besides the wall time, each run's CPU time is reported (gelmech: CLOCK_PROCESS_CPUTIME_ID over the timed loop;
 LAMMPS: Loop time x "% CPU use" x ranks): on a machine shared with other work it is much less inflated than the
@@ -117,6 +118,105 @@ def run(cmd, cwd, env=None, log=None):
     return p.stdout, time.time() - t0
 
 
+def make_jobs(laws, policies, no_mpi, labels):
+    """(code, ranks or threads, OMP_WAIT_POLICY of a multi-threaded gelmech run) in the order of a repetition."""
+    jobs = [("LAMMPS", 1, ""), ("gelmech:" + laws[0], 1, "")]
+    if not no_mpi:
+        jobs.append(("LAMMPS", 2, ""))
+    jobs += [("gelmech:" + laws[0], 2, pol) for pol in policies]
+    for law in laws[1:]:
+        jobs += [("gelmech:" + law, 1, "")] + [("gelmech:" + law, 2, pol) for pol in policies]
+    for label in labels:
+        code = "gelmech[%s]:%s" % (label, laws[0])
+        jobs += [(code, 1, "")] + [(code, 2, pol) for pol in policies]
+    return jobs
+
+
+def tables(results, jobs, laws, policies, benches, no_mpi, reps, steps, V0, skin, end_load, note=""):
+    """The Markdown tables (per code: runs, median, spread, CPU time, load; the ratios) of a list of runs."""
+    def sel(code, par, pol):
+        return [r for r in results if r["code"] == code and r["par"] == par and r["policy"] == pol]
+
+    def med(code, par, pol="", key="ns_per_particle_step"):
+        v = [r[key] for r in sel(code, par, pol)]
+        return statistics.median(v) if v else float("nan")
+
+    lines = []
+    out = lines.append
+    out("| code | ranks/threads | OMP_WAIT_POLICY | runs (ns/particle-step, wall) | **median** | spread (max-min)/median "
+        "| CPU ns/particle-step (median) | z start -> end | rebuilds | load avg 1 min (median, before runs) "
+        "| other processes (cores, median) | LAMMPS breakdown (Pair / Neigh / Comm / Modify / Other, ns) |")
+    out("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for code, par, pol in jobs:
+        rs = sel(code, par, pol)
+        if not rs:
+            continue
+        ns = [r["ns_per_particle_step"] for r in rs]
+        runs = ", ".join("%.1f" % v for v in ns)
+        br = ""
+        if code == "LAMMPS":
+            f = 1e9 / (rs[0]["steps"] * rs[0]["particles"])
+            br = " / ".join("%.0f" % (statistics.median([r[k] for r in rs]) * f) for k in ["Pair", "Neigh", "Comm", "Modify", "Other"])
+        if code == "LAMMPS":
+            name = code
+        elif code.startswith("gelmech["):
+            name = "gelmech (%s law, %s build)" % (code.split(":")[1], code.split(":")[0][len("gelmech["):-1])
+        else:
+            name = "gelmech (%s law)" % code.split(":")[1]
+        out("| %s | %d | %s | %s | **%.1f** | %.0f %% | %.1f | %.3f -> %.3f | %d | %.2f | %.2f | %s |" % (
+            name, par, pol or "-", runs, med(code, par, pol), 100.0 * (max(ns) - min(ns)) / statistics.median(ns),
+            med(code, par, pol, "cpu_ns_per_particle_step"), rs[0]["z_start"], statistics.median([r["z_end"] for r in rs]),
+            statistics.median([r["rebuilds"] for r in rs]),
+            statistics.median([float(r["load_before"].split()[0]) for r in rs]),
+            statistics.median([r["others_cores"] for r in rs]), br))
+    out("")
+    g1 = "gelmech:" + laws[0]
+    cpu = "cpu_ns_per_particle_step"
+    out("| ratio | wall time (medians) | CPU time (medians) | target |")
+    out("|---|---|---|---|")
+    out("| LAMMPS 1 rank / gelmech (%s) 1 thread | **%.2f x** | %.2f x | >= 3 x |"
+        % (laws[0], med("LAMMPS", 1) / med(g1, 1), med("LAMMPS", 1, "", cpu) / med(g1, 1, "", cpu)))
+    for pol in policies:
+        out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | **%.2f x** | (CPU time 2 threads / 1 thread: "
+            "%.2f) | >= 1.8 x |" % (laws[0], pol, med(g1, 1) / med(g1, 2, pol), med(g1, 2, pol, cpu) / med(g1, 1, "", cpu)))
+    if not no_mpi:
+        for pol in policies:
+            out("| LAMMPS 2 ranks / gelmech (%s) 2 threads, OMP_WAIT_POLICY %s | %.2f x | %.2f x | |"
+                % (laws[0], pol, med("LAMMPS", 2) / med(g1, 2, pol), med("LAMMPS", 2, "", cpu) / med(g1, 2, pol, cpu)))
+        out("| LAMMPS speed-up 1 -> 2 ranks | %.2f x | | |" % (med("LAMMPS", 1) / med("LAMMPS", 2)))
+    for law in laws[1:]:
+        gl = "gelmech:" + law
+        out("| LAMMPS 1 rank / gelmech (%s) 1 thread | %.2f x | %.2f x | |"
+            % (law, med("LAMMPS", 1) / med(gl, 1), med("LAMMPS", 1, "", cpu) / med(gl, 1, "", cpu)))
+        for pol in policies:
+            out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | | |"
+                % (law, pol, med(gl, 1) / med(gl, 2, pol)))
+    for label in list(benches)[1:]:
+        gl = "gelmech[%s]:%s" % (label, laws[0])
+        out("| LAMMPS 1 rank / gelmech (%s, %s build) 1 thread | %.2f x | %.2f x | |"
+            % (laws[0], label, med("LAMMPS", 1) / med(gl, 1), med("LAMMPS", 1, "", cpu) / med(gl, 1, "", cpu)))
+        for pol in policies:
+            out("| gelmech (%s, %s build) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | | |"
+                % (laws[0], label, pol, med(gl, 1) / med(gl, 2, pol)))
+    # the ratio within each repetition (both codes in the same minute of machine load)
+    per_rep = []
+    for rep in range(1, reps + 1):
+        l1 = [r for r in sel("LAMMPS", 1, "") if r["rep"] == rep]
+        g = [r for r in sel(g1, 1, "") if r["rep"] == rep]
+        if l1 and g:
+            per_rep.append(l1[0]["ns_per_particle_step"] / g[0]["ns_per_particle_step"])
+    if per_rep:
+        out("")
+        out("LAMMPS 1 rank / gelmech 1 thread within each repetition: %s (median %.2f x)."
+            % (", ".join("%.2f" % v for v in per_rep), statistics.median(per_rep)))
+    out("")
+    out("N = %d particles (free + wall), %d steps per run, %d interleaved repetitions, V0 = %g, skin = %g, dt = 0.05; "
+        "load average (1/5/15 min) at start %s, at end %s. gelmech binaries: %s.%s" % (
+            results[0]["particles"], steps, reps, V0, skin, results[0]["load_before"], end_load,
+            ", ".join("%s%s" % (k + "=" if k else "", v) for k, v in benches.items()), note))
+    return "\n".join(lines)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(REPO, "build"), help="gelmech build directory")
@@ -139,7 +239,34 @@ def main():
     ap.add_argument("--extra-build", action="append", default=[], metavar="LABEL=DIR",
                     help="also time the first law's bench_dem_gel of another build directory (e.g. native=build-native, "
                     "configured with -DCMAKE_CXX_FLAGS=-march=native), 1 and 2 threads, interleaved with the rest")
+    ap.add_argument("--summarize", metavar="RESULTS_JSON", help="only print the tables of a finished run's "
+                    "results.json (no runs)")
+    ap.add_argument("--max-others", type=float, default=None, metavar="CORES", help="with --summarize: keep only "
+                    "the runs during which other processes used at most CORES cores (the quiet moments of a shared "
+                    "machine)")
     a = ap.parse_args()
+
+    if a.summarize:
+        with open(a.summarize) as f:
+            d = json.load(f)
+        g = d["args"]
+        results = d["results"]
+        n_all = len(results)
+        note = ""
+        if a.max_others is not None:
+            results = [r for r in results if r["others_cores"] <= a.max_others]
+            note = " Only the %d of %d runs during which other processes used <= %g cores." % (
+                len(results), n_all, a.max_others)
+        if not results:
+            sys.exit("no runs left")
+        benches = d.get("benches") or dict([("", "bench_dem_gel")] + [
+            (eb.partition("=")[0], eb.partition("=")[2]) for eb in g.get("extra_build", [])])
+        laws = [x for x in g["laws"].split(",") if x]
+        policies = [x for x in g["wait_policies"].split(",") if x]
+        jobs = make_jobs(laws, policies, g["no_mpi"], list(benches)[1:])
+        print(tables(results, jobs, laws, policies, benches, g["no_mpi"], g["reps"], g["steps"], g["V0"], g["skin"],
+                     results[-1]["load_after"], note))
+        return
 
     build = os.path.abspath(a.build)
     exe_dir = os.path.join(build, "bench", "dem")
@@ -181,16 +308,7 @@ def main():
     laws = [x for x in a.laws.split(",") if x]
 
     policies = [x for x in a.wait_policies.split(",") if x]
-    # (code, ranks or threads, OMP_WAIT_POLICY of a multi-threaded gelmech run)
-    jobs = [("LAMMPS", 1, ""), ("gelmech:" + laws[0], 1, "")]
-    if not a.no_mpi:
-        jobs.append(("LAMMPS", 2, ""))
-    jobs += [("gelmech:" + laws[0], 2, pol) for pol in policies]
-    for law in laws[1:]:
-        jobs += [("gelmech:" + law, 1, "")] + [("gelmech:" + law, 2, pol) for pol in policies]
-    for label in list(benches)[1:]:
-        code = "gelmech[%s]:%s" % (label, laws[0])
-        jobs += [(code, 1, "")] + [(code, 2, pol) for pol in policies]
+    jobs = make_jobs(laws, policies, a.no_mpi, list(benches)[1:])
 
     print("# data: %s\n# work: %s\n# steps %d, reps %d, V0 %g, skin %g; load average at start: %s"
           % (data, work, a.steps, a.reps, a.V0, a.skin, loadavg()), flush=True)
@@ -229,91 +347,13 @@ def main():
                      r["cpu_ns_per_particle_step"], r["seconds"], r["z_start"], r["z_end"], r["rebuilds"], r["load_after"],
                      r["others_cores"]), flush=True)
 
-    def sel(code, par, pol):
-        return [r for r in results if r["code"] == code and r["par"] == par and r["policy"] == pol]
-
-    def med(code, par, pol="", key="ns_per_particle_step"):
-        v = [r[key] for r in sel(code, par, pol)]
-        return statistics.median(v) if v else float("nan")
-
-    lines = []
-    out = lines.append
-    out("| code | ranks/threads | OMP_WAIT_POLICY | runs (ns/particle-step, wall) | **median** | spread (max-min)/median "
-        "| CPU ns/particle-step (median) | z start -> end | rebuilds | load avg 1 min (median, before runs) "
-        "| other processes (cores, median) | LAMMPS breakdown (Pair / Neigh / Comm / Modify / Other, ns) |")
-    out("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for code, par, pol in jobs:
-        rs = sel(code, par, pol)
-        ns = [r["ns_per_particle_step"] for r in rs]
-        runs = ", ".join("%.1f" % v for v in ns)
-        br = ""
-        if code == "LAMMPS":
-            f = 1e9 / (rs[0]["steps"] * rs[0]["particles"])
-            br = " / ".join("%.0f" % (statistics.median([r[k] for r in rs]) * f) for k in ["Pair", "Neigh", "Comm", "Modify", "Other"])
-        if code == "LAMMPS":
-            name = code
-        elif code.startswith("gelmech["):
-            name = "gelmech (%s law, %s build)" % (code.split(":")[1], code.split(":")[0][len("gelmech["):-1])
-        else:
-            name = "gelmech (%s law)" % code.split(":")[1]
-        out("| %s | %d | %s | %s | **%.1f** | %.0f %% | %.1f | %.3f -> %.3f | %d | %.2f | %.2f | %s |" % (
-            name, par, pol or "-", runs, med(code, par, pol), 100.0 * (max(ns) - min(ns)) / statistics.median(ns),
-            med(code, par, pol, "cpu_ns_per_particle_step"), rs[0]["z_start"], statistics.median([r["z_end"] for r in rs]),
-            statistics.median([r["rebuilds"] for r in rs]),
-            statistics.median([float(r["load_before"].split()[0]) for r in rs]),
-            statistics.median([r["others_cores"] for r in rs]), br))
-    out("")
-    g1 = "gelmech:" + laws[0]
-    cpu = "cpu_ns_per_particle_step"
-    out("| ratio | wall time (medians) | CPU time (medians) | target |")
-    out("|---|---|---|---|")
-    out("| LAMMPS 1 rank / gelmech (%s) 1 thread | **%.2f x** | %.2f x | >= 3 x |"
-        % (laws[0], med("LAMMPS", 1) / med(g1, 1), med("LAMMPS", 1, "", cpu) / med(g1, 1, "", cpu)))
-    for pol in policies:
-        out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | **%.2f x** | (CPU time 2 threads / 1 thread: "
-            "%.2f) | >= 1.8 x |" % (laws[0], pol, med(g1, 1) / med(g1, 2, pol), med(g1, 2, pol, cpu) / med(g1, 1, "", cpu)))
-    if not a.no_mpi:
-        for pol in policies:
-            out("| LAMMPS 2 ranks / gelmech (%s) 2 threads, OMP_WAIT_POLICY %s | %.2f x | %.2f x | |"
-                % (laws[0], pol, med("LAMMPS", 2) / med(g1, 2, pol), med("LAMMPS", 2, "", cpu) / med(g1, 2, pol, cpu)))
-        out("| LAMMPS speed-up 1 -> 2 ranks | %.2f x | | |" % (med("LAMMPS", 1) / med("LAMMPS", 2)))
-    for law in laws[1:]:
-        gl = "gelmech:" + law
-        out("| LAMMPS 1 rank / gelmech (%s) 1 thread | %.2f x | %.2f x | |"
-            % (law, med("LAMMPS", 1) / med(gl, 1), med("LAMMPS", 1, "", cpu) / med(gl, 1, "", cpu)))
-        for pol in policies:
-            out("| gelmech (%s) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | | |"
-                % (law, pol, med(gl, 1) / med(gl, 2, pol)))
-    for label in list(benches)[1:]:
-        gl = "gelmech[%s]:%s" % (label, laws[0])
-        out("| LAMMPS 1 rank / gelmech (%s, %s build) 1 thread | %.2f x | %.2f x | |"
-            % (laws[0], label, med("LAMMPS", 1) / med(gl, 1), med("LAMMPS", 1, "", cpu) / med(gl, 1, "", cpu)))
-        for pol in policies:
-            out("| gelmech (%s, %s build) speed-up 1 -> 2 threads, OMP_WAIT_POLICY %s | %.2f x | | |"
-                % (laws[0], label, pol, med(gl, 1) / med(gl, 2, pol)))
-    # the ratio within each repetition (both codes in the same minute of machine load)
-    per_rep = []
-    for rep in range(1, a.reps + 1):
-        l1 = [r for r in sel("LAMMPS", 1, "") if r["rep"] == rep]
-        g = [r for r in sel(g1, 1, "") if r["rep"] == rep]
-        if l1 and g:
-            per_rep.append(l1[0]["ns_per_particle_step"] / g[0]["ns_per_particle_step"])
-    if per_rep:
-        out("")
-        out("LAMMPS 1 rank / gelmech 1 thread within each repetition: %s (median %.2f x)."
-            % (", ".join("%.2f" % v for v in per_rep), statistics.median(per_rep)))
-    out("")
-    out("N = %d particles (free + wall), %d steps per run, %d interleaved repetitions, V0 = %g, skin = %g, dt = 0.05; "
-        "load average (1/5/15 min) at start %s, at end %s. gelmech binaries: %s." % (
-            results[0]["particles"], a.steps, a.reps, a.V0, a.skin, results[0]["load_before"], loadavg(),
-            ", ".join("%s%s" % (k + "=" if k else "", v) for k, v in benches.items())))
-    text = "\n".join(lines)
+    text = tables(results, jobs, laws, policies, benches, a.no_mpi, a.reps, a.steps, a.V0, a.skin, loadavg())
     print()
     print(text)
     with open(os.path.join(work, "table.md"), "w") as f:
         f.write(text + "\n")
     with open(os.path.join(work, "results.json"), "w") as f:
-        json.dump({"args": vars(a), "data": data, "results": results}, f, indent=1)
+        json.dump({"args": vars(a), "data": data, "benches": benches, "results": results}, f, indent=1)
 
 
 if __name__ == "__main__":
