@@ -1,5 +1,11 @@
-// gelmech io module: reading and writing particle configurations in other engines' formats (LAMMPS data files),
-// so that gelmech and the engines it is compared with start from the identical state.
+// gelmech io module: atomic files and staged result folders, CSV tables, and particle configurations in other
+// programs' formats (LAMMPS data and dump files, VTK .vtp/.pvd for ParaView and OVITO), so that gelmech, the
+// engines it is compared with and the viewers read the same state.
 #pragma once
 
+#include "gelmech/io/atomic_file.hpp"
+#include "gelmech/io/csv.hpp"
 #include "gelmech/io/lammps_data.hpp"
+#include "gelmech/io/lammps_dump.hpp"
+#include "gelmech/io/particle_column.hpp"
+#include "gelmech/io/vtk.hpp"
