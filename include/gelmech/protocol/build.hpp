@@ -28,6 +28,16 @@ struct initial_configuration {
   std::size_t wall_particles = 0;  ///< per wall
 };
 
+/// The scene's box: periodic [0, L)^2, bounded along z one diameter beyond the walls' centre planes 0 and H0.
+inline dem::box<double> scene_box(const scene& sc) {
+  dem::box<double> b;
+  const double L = sc.box_side(), H = sc.initial_gap();
+  b.lo = {0, 0, -1};
+  b.hi = {L, L, H + 1};
+  b.periodic = {true, true, false};
+  return b;
+}
+
 /// Random sequential placement (uniform, rejection of overlaps, a cell grid of side >= D for the overlap test).
 /// Free sphere centres lie in [0, L)^2 x [D, H0 - D], so no sphere overlaps a wall sphere. Ids: 1..N free, then
 /// the bottom wall, then the top wall. Deterministic for a given scene.seed (std::mt19937_64).
@@ -95,9 +105,7 @@ inline initial_configuration make_initial_configuration(const scene& sc) {
         c.particles.add(++id, {(i + 0.5) * a, (j + 0.5) * a, z}, r, m, dem::motion::prescribed,
                         w == 0 ? bottom_wall : top_wall);
   }
-  c.box.lo = {0, 0, -1};
-  c.box.hi = {L, L, H + 1};
-  c.box.periodic = {true, true, false};
+  c.box = scene_box(sc);
   return c;
 }
 

@@ -138,30 +138,17 @@ class consolidation {
   /// A fresh run from the scene's initial configuration.
   explicit consolidation(scene sc, progress_callback progress = {})
       : sc_(std::move(sc)), progress_(std::move(progress)) {
-    sc_.validate();
-    auto init = make_initial_configuration(sc_);
-    side_ = init.side;
-    box_ = init.box;
-    sys_ = make_system(std::move(init.particles));
+    set_run_constants();
+    sys_ = make_system(make_initial_configuration(sc_).particles);
     find_walls();
-    const double dtc = sys_->time_step_limit().dt_critical;
-    dt_ = sc_.dt_fraction * dtc;
-    // The system was built with a provisional step; rebuild it with dt from the law's critical step.
-    auto p = sys_->state();
-    sys_ = make_system(std::move(p));
   }
 
   /// Continues from a saved state (the same scene).
   consolidation(scene sc, const state_type& st, progress_callback progress = {})
       : sc_(std::move(sc)), progress_(std::move(progress)) {
-    sc_.validate();
-    const auto init = make_initial_configuration(sc_);
-    side_ = init.side;
-    box_ = init.box;
+    set_run_constants();
     sys_ = make_system(st.particles);
     find_walls();
-    dt_ = sc_.dt_fraction * sys_->time_step_limit().dt_critical;
-    sys_ = make_system(st.particles);
     sys_->restore(st.step, st.contacts);
     next_ = st.next_target;
   }
@@ -229,10 +216,19 @@ class consolidation {
     }
   }
 
+  // Box and time step follow from the scene: dt = dt_fraction x the law's critical step for the scene's spheres
+  // (D = m = 1), the same limit the system checks.
+  void set_run_constants() {
+    sc_.validate();
+    side_ = sc_.box_side();
+    box_ = scene_box(sc_);
+    const auto lim = contact::critical_time_step<Law>(Law::mix(law_params<Law>(sc_)), {{0.5, 1.0}});
+    dt_ = sc_.dt_fraction * lim.dt_critical;
+  }
+
   std::unique_ptr<system_type> make_system(dem::particles<double> p) const {
     dem::settings<double> st;
-    // Before dt is known (first construction) a step well inside the limit of any Table I law.
-    st.dt = dt_ > 0 ? dt_ : 1e-3;
+    st.dt = dt_;
     st.skin = sc_.skin;
     st.threads = sc_.threads;
     return std::make_unique<system_type>(std::move(p), box_, law_params<Law>(sc_), st, make_thermostat());

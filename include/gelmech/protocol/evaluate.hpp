@@ -68,8 +68,7 @@ struct run_properties {
 
 namespace detail {
 
-template <class F>
-series_fit fit_series(const std::string& name, const std::vector<double>& x, const std::vector<double>& y, F&&) {
+inline series_fit fit_series(const std::string& name, const std::vector<double>& x, const std::vector<double>& y) {
   series_fit f;
   f.quantity = name;
   std::vector<double> xs, ys;
@@ -254,11 +253,11 @@ inline run_properties evaluate_run(const run_output& run) {
     } catch (const std::exception&) {
     }
   }
-  r.P_Y = detail::fit_series("P_Y", phi, py, 0);
-  r.E = detail::fit_series("E", phi, E, 0);
-  r.q = detail::fit_series("q", phi, q, 0);
-  r.alpha = detail::fit_series("alpha", phi, alpha, 0);
-  r.yield_strain = detail::fit_series("yield_strain", phi, ey, 0);
+  r.P_Y = detail::fit_series("P_Y", phi, py);
+  r.E = detail::fit_series("E", phi, E);
+  r.q = detail::fit_series("q", phi, q);
+  r.alpha = detail::fit_series("alpha", phi, alpha);
+  r.yield_strain = detail::fit_series("yield_strain", phi, ey);
   if (r.q.ok) {  // q ~ phi^(-1/(d - d_f)), d = 3
     r.d_f = 3 + 1 / r.q.exponent;
     r.d_f_se = r.q.exponent_se / (r.q.exponent * r.q.exponent);
