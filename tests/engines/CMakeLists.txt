@@ -9,5 +9,6 @@ if(GELMECH_SYSTEM_PYTHON3_ENG)
     COMMAND ${CMAKE_COMMAND} -DPYTHON=${GELMECH_SYSTEM_PYTHON3_ENG}
             -DSCRIPT_DIR=${GELMECH_TEST_DIR}/reference/engines -DOUT=${CMAKE_CURRENT_BINARY_DIR}/live
             -DTEST_EXE=$<TARGET_FILE:test_engines> -P ${CMAKE_CURRENT_SOURCE_DIR}/live.cmake)
-  set_tests_properties(engines/live PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "engines;live")
+  set_tests_properties(engines/live PROPERTIES SKIP_REGULAR_EXPRESSION "engines/live: liggghts or lmp not installed: skipped"
+                                              TIMEOUT 900 LABELS "engines;live")
 endif()

@@ -1,10 +1,11 @@
 # engines/live: re-run LIGGGHTS and LAMMPS on every reference scene now (make_reference.py), then run the
-# comparison test against those fresh outputs. Skips (exit 77) when either engine binary is missing.
+# comparison test against those fresh outputs. Skipped when either engine binary is missing: the message below
+# is the test's SKIP_REGULAR_EXPRESSION (cmake_language(EXIT) would need CMake 3.29; the project needs 3.16).
 find_program(LIGGGHTS liggghts)
 find_program(LMP lmp)
 if(NOT LIGGGHTS OR NOT LMP)
   message("engines/live: liggghts or lmp not installed: skipped")
-  cmake_language(EXIT 77)
+  return()
 endif()
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
