@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <set>
 #include <string>
@@ -72,6 +73,7 @@ TEST_CASE("dem::neighbor_list: same pairs as brute force N^2 with periodic x-y")
   for (std::size_t j = 0; j < p.size(); ++j)
     for (auto k = nl.t_offsets[j]; k < nl.t_offsets[j + 1]; ++k) {
       CHECK(nl.partner[nl.t_entry[k]] == j);
+      CHECK(nl.t_pos[nl.t_entry[k]] == k);  // the inverse map the force gather writes through
       ++n_t;
     }
   CHECK(n_t == nl.entries());
@@ -227,5 +229,47 @@ TEST_CASE("dem::system: bitwise identical trajectories on 1 and 2 threads (Brown
   CHECK(one.torque == two.torque);
 #else
   WARN_MESSAGE(false, "built without OpenMP: the thread-count test checks nothing");
+#endif
+}
+
+TEST_CASE("dem::system: the pair loop's lane form gives bitwise the one-contact-per-call trajectory") {
+  // A Brownian gas with attraction at a high noise: contacts form, slide, roll to their caps and open again, in
+  // the bulk and through the periodic boundary, across rebuilds and spatial sorts.
+  using S = dem::system<seed_l, dem::langevin<double>>;
+  static_assert(S::uses_lanes || !GELMECH_HAS_LANES, "the seed law has a lane form");
+  const double L = 10.0, H = 10.0;
+  auto ps = random_gas<double>(300, L, H, 8, 0.05);
+  const dem::langevin<double> th({(0.6 * 0.02) * (0.6 * 0.02), 50.0, true, 99});
+  auto run = [&](bool lanes, int threads) {
+    auto st = default_settings(0.05, 0.2);
+    st.sort_every = 3;
+    st.threads = threads;
+    st.parallel_threshold = 0;
+    st.contact_lanes = lanes;
+    auto sys = std::make_unique<S>(ps, periodic_box(L, H), seed_params, st, th);
+    sys->run(2000);
+    return sys;
+  };
+  const auto scalar = run(false, 1);
+  const auto lanes = run(true, 1);
+  const auto& a = scalar->state();
+  const auto& b = lanes->state();
+  CHECK(a.x == b.x);
+  CHECK(a.v == b.v);
+  CHECK(a.omega == b.omega);
+  CHECK(a.f == b.f);
+  CHECK(a.torque == b.torque);
+  const auto ra = scalar->contact_records(), rb = lanes->contact_records();
+  REQUIRE(ra.size() == rb.size());
+  CHECK(ra.size() > 100);  // a scene with contacts to compare
+  bool same_histories = true;
+  for (std::size_t k = 0; k < ra.size(); ++k)
+    same_histories = same_histories && ra[k].id_i == rb[k].id_i && ra[k].id_j == rb[k].id_j &&
+                     ra[k].history == rb[k].history;
+  CHECK(same_histories);
+#if defined(_OPENMP)
+  const auto lanes2 = run(true, 2);
+  CHECK(lanes2->state().x == a.x);
+  CHECK(lanes2->state().omega == a.omega);
 #endif
 }

@@ -11,6 +11,7 @@
 #include "gelmech/contact/convention.hpp"
 #include "gelmech/contact/damping/none.hpp"
 #include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/rolling/none.hpp"
 #include "gelmech/contact/tangential/none.hpp"
 #include "gelmech/contact/types.hpp"
@@ -81,6 +82,16 @@ struct law {
     return c;
   }
 
+#if GELMECH_HAS_LANES
+  /// Every piece has a lane form (apply_lanes): the DEM kernel evaluates W contacts per call.
+  static constexpr bool lanes_supported =
+      detail::piece_has_lanes<Normal>::value && detail::piece_has_lanes<Cohesion>::value &&
+      detail::piece_has_lanes<Damping>::value && detail::piece_has_lanes<Tangential>::value &&
+      detail::piece_has_lanes<Rolling>::value;
+#else
+  static constexpr bool lanes_supported = false;
+#endif
+
   /// The normal force that bounds friction and rolling, per the convention.
   static real cap_force(const force_torque<real>& out) noexcept {
     if constexpr (convention::cap == cap_normal_force::elastic) {
@@ -124,6 +135,34 @@ struct law {
       if constexpr (Rolling::present) Rolling::template apply<Update>(c.rolling, s, cap, history + rolling_offset, out);
     }
   }
+
+#if GELMECH_HAS_LANES
+  /// apply<true> for W contacts at once: lane l of `out` and the history at history[l] are bitwise what apply()
+  /// gives contact l (the same operations in the same order; branches become selects). Requires lanes_supported.
+  template <int W>
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs& c, const lane_state<real, W>& s, real* const* history,
+                                                lane_out<real, W>& out) noexcept {
+    static_assert(lanes_supported, "gelmech::contact::law::apply_lanes: a piece of this law has no lane form");
+    out = lane_out<real, W>{};
+    Normal::apply_lanes(c.normal, s, out);
+    if constexpr (Cohesion::present) Cohesion::apply_lanes(c.cohesion, s, out);
+    if constexpr (Damping::present) Damping::apply_lanes(c.damping, s, out);
+    out.force = out.fn_total() * s.n;
+    if constexpr (Tangential::present || Rolling::present) {
+      lanes::pack<real, W> cap;
+      if constexpr (convention::cap == cap_normal_force::elastic) {
+        cap = out.fn_elastic;
+      } else {
+        const lanes::pack<real, W> sum = out.fn_elastic + out.fn_damping;
+        for (int l = 0; l < W; ++l) cap[l] = std::abs(sum[l]);
+      }
+      if constexpr (Tangential::present)
+        Tangential::apply_lanes(c.tangential, s, Damping::tangential_lanes(c.damping, s), cap, history,
+                                tangential_offset, out);
+      if constexpr (Rolling::present) Rolling::apply_lanes(c.rolling, s, cap, history, rolling_offset, out);
+    }
+  }
+#endif
 };
 
 }  // namespace gelmech::contact

@@ -32,6 +32,7 @@ class neighbor_list {
   std::vector<std::uint8_t> shift;       ///< E: periodic shift code of the partner
   std::vector<std::uint32_t> t_offsets;  ///< N + 1: transpose rows
   std::vector<std::uint32_t> t_entry;    ///< E: entries where the particle is the partner, in entry order
+  std::vector<std::uint32_t> t_pos;      ///< E: position of each entry in the transpose (t_entry[t_pos[e]] == e)
   std::size_t builds = 0;                ///< number of builds so far
 
   std::size_t entries() const noexcept { return partner.size(); }
@@ -72,11 +73,14 @@ class neighbor_list {
     for (std::size_t k = 0; k < e; ++k) ++t_offsets[partner[k] + 1];
     for (std::size_t i = 0; i < n; ++i) t_offsets[i + 1] += t_offsets[i];
     t_entry.resize(e);
+    t_pos.resize(e);
     cnt.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
       for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
-        t_entry[t_offsets[j] + cnt[j]++] = k;
+        const std::uint32_t pos = t_offsets[j] + cnt[j]++;
+        t_entry[pos] = k;
+        t_pos[k] = pos;
       }
     ++builds;
   }

@@ -11,12 +11,14 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/law.hpp"
 #include "gelmech/contact/time_step.hpp"
 #include "gelmech/core/assert.hpp"
@@ -40,6 +42,8 @@ struct settings {
   Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
   int threads = 0;                   ///< OpenMP threads (0: the OpenMP default, e.g. OMP_NUM_THREADS)
   std::size_t parallel_threshold = 4096;  ///< fewer particles than this run serially (fork/join would dominate)
+  bool contact_lanes = true;  ///< evaluate lane_width contacts per law call when the law has a lane form (bitwise
+                              ///< the same results; false: one contact per call, e.g. to measure the difference)
 };
 
 /// Extra-force hook that does nothing (the default of step()).
@@ -58,6 +62,24 @@ class system {
   static constexpr std::size_t history_size = Law::history_size;
   /// LAMMPS mode: pairs through the periodic boundary evaluated from both sides (see lammps_convention).
   static constexpr bool two_sided = Law::convention::two_sided_periodic_pairs && (Law::history_size > 0);
+  /// Contacts evaluated per law call (the lane form, contact/lanes.hpp): GELMECH_CONTACT_LANES if defined, else
+  /// one vector register of Reals (SSE2: 2 doubles; AVX: 4; AVX-512: 8). Results do not depend on it.
+#if GELMECH_HAS_LANES
+#ifdef GELMECH_CONTACT_LANES
+  static constexpr int lane_width = GELMECH_CONTACT_LANES;
+#elif defined(__AVX512F__)
+  static constexpr int lane_width = static_cast<int>(64 / sizeof(Real));
+#elif defined(__AVX__)
+  static constexpr int lane_width = static_cast<int>(32 / sizeof(Real));
+#else
+  static constexpr int lane_width = static_cast<int>(16 / sizeof(Real));
+#endif
+  /// Whether the kernel uses the law's lane form (every piece has one; not in LAMMPS' two-sided mode).
+  static constexpr bool uses_lanes = Law::lanes_supported && !two_sided && lane_width > 1;
+#else
+  static constexpr int lane_width = 1;
+  static constexpr bool uses_lanes = false;
+#endif
 
   system(particles<Real> ps, const box<Real>& b, const typename Law::params& law_params, const settings<Real>& s,
          Thermostat thermostat = Thermostat{})
@@ -164,6 +186,7 @@ class system {
     if constexpr (two_sided) history_j_.assign(e * history_size, Real(0));
     active_.assign(e, 0);
     jbuf_.assign(e * 6, Real(0));
+    if constexpr (uses_lanes) size_lane_scratch();
     cache_pair_constants();
     transfer_history();
     old_ids_ = p_.id;
@@ -183,7 +206,8 @@ class system {
         const std::size_t j = nl_.partner[e];
         contact::pair_state<Real> s;
         if (!geometry(make_view(), i, j, nl_.shift[e], e, s)) continue;
-        const vec3 force(-jbuf_[6 * e], -jbuf_[6 * e + 1], -jbuf_[6 * e + 2]);
+        const Real* jb = jbuf_.data() + 6 * std::size_t(nl_.t_pos[e]);
+        const vec3 force(-jb[0], -jb[1], -jb[2]);
         f(i, j, s, force, history_.data() + e * history_size);
       }
   }
@@ -311,7 +335,8 @@ class system {
   std::vector<Real> history_;       // entries x history_size
   std::vector<std::uint8_t> active_;  // entry in contact at the last force evaluation
   std::vector<Real> pair_meff_, pair_reff_;  // per entry: m_eff and R_eff
-  std::vector<Real> jbuf_;          // entries x 6: force and torque on the partner (second particle)
+  std::vector<Real> jbuf_;          // entries x 6: force and torque on the partner (second particle), stored in
+                                    // transpose order (slot nl_.t_pos[e]) so that the gather reads it sequentially
   std::vector<Real> x_build_;       // positions at the last build
   neighbor_list<Real> old_nl_;       // the list before the last rebuild, for the history transfer
   std::vector<Real> old_history_;
@@ -322,6 +347,15 @@ class system {
   std::vector<Real> x0_;             // prescribed particles: position at step0_ (x = x0 + v (step - step0) dt)
   std::vector<std::uint64_t> step0_;
   std::vector<Real> history_j_;      // two-sided periodic pairs: the partner side's history (LAMMPS mode)
+  // Lane form: per thread, the contacts of one block of rows and a history the padding lanes write to. Sized at
+  // rebuilds.
+  static constexpr std::size_t lane_block_rows = 64;
+  struct lane_scratch {
+    std::vector<std::uint32_t> entry, row;  // the block's contacts: entry and row, in entry order
+    std::array<Real, history_size + 1> dummy{};
+    std::size_t cap = 0;
+  };
+  std::vector<lane_scratch> lane_scratch_;
   std::vector<Real> old_history_j_;
   std::unordered_map<std::int64_t, std::size_t> index_;
   std::array<std::array<Real, 3>, 27> shift_table_{};
@@ -622,6 +656,15 @@ class system {
     const std::uint32_t* const offsets = nl_.offsets.data();
     const std::uint32_t* const partner = nl_.partner.data();
     const std::uint8_t* const shift = nl_.shift.data();
+    const std::uint32_t* const t_pos = nl_.t_pos.data();
+    bool rows_done = false;
+    if constexpr (Update && uses_lanes) {
+      if (set_.contact_lanes) {
+        contact_rows_lanes();
+        rows_done = true;
+      }
+    }
+    if (!rows_done) {
     GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
@@ -630,7 +673,7 @@ class system {
         const std::size_t j = partner[e];
         contact::pair_state<Real> s;
         Real* hist = hist0 + std::size_t(e) * history_size;
-        Real* jb = jbuf + 6 * std::size_t(e);
+        Real* jb = jbuf + 6 * std::size_t(t_pos[e]);  // scattered stores here, sequential loads in the gather
         if (!geometry(q, i, j, shift[e], e, s)) {
           if (active[e]) {  // contact opened: history and partner-side forces reset
             if constexpr (Update) {
@@ -678,6 +721,7 @@ class system {
         T[3 * i + k] = ti[k];
       }
     }
+    }  // scalar rows
     // Per particle: the partner-side contributions in transposed-list order, gravity, then (without user forces
     // in between) the thermostat in the same pass.
     const bool has_gravity = set_.gravity[0] != 0 || set_.gravity[1] != 0 || set_.gravity[2] != 0;
@@ -688,19 +732,22 @@ class system {
                   "the final kick is fused only when no user forces come after the gather");
     if constexpr (Thermostat::present && Update) thermo_.begin_step(set_.dt, step_);
     const std::uint32_t* const t_offsets = nl_.t_offsets.data();
-    const std::uint32_t* const t_entry = nl_.t_entry.data();
     const motion* const mode = p_.mode.data();
     GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       Real* f = F + 3 * i;
       Real* t = T + 3 * i;
+      // Accumulated in registers (the compiler cannot keep f and t there: they might alias jbuf), in the same
+      // order as before: own row first, then the transposed entries in entry order.
+      Real acc[6] = {f[0], f[1], f[2], t[0], t[1], t[2]};
       for (std::uint32_t k = t_offsets[i]; k < t_offsets[i + 1]; ++k) {
-        const Real* jb = jbuf + 6 * std::size_t(t_entry[k]);
-        for (int d = 0; d < 3; ++d) {
-          f[d] += jb[d];
-          t[d] += jb[3 + d];
-        }
+        const Real* jb = jbuf + 6 * std::size_t(k);
+        for (int d = 0; d < 6; ++d) acc[d] += jb[d];
+      }
+      for (int d = 0; d < 3; ++d) {
+        f[d] = acc[d];
+        t[d] = acc[3 + d];
       }
       if (mode[i] == motion::free) {
         if (has_gravity)
@@ -726,6 +773,153 @@ class system {
       }
     }
   }
+
+  void size_lane_scratch() {
+    const std::size_t n = p_.size();
+    std::size_t most = 0;
+    for (std::size_t i0 = 0; i0 < n; i0 += lane_block_rows) {
+      const std::size_t i1 = std::min(n, i0 + lane_block_rows);
+      most = std::max<std::size_t>(most, nl_.offsets[i1] - nl_.offsets[i0]);
+    }
+    const std::size_t w = static_cast<std::size_t>(lane_width);
+    const std::size_t cap = (most + w - 1) / w * w;
+    lane_scratch_.resize(static_cast<std::size_t>(std::max(nt_, 1)));
+    for (auto& sc : lane_scratch_) {
+      if (sc.cap >= cap) continue;
+      sc.cap = cap;
+      sc.entry.assign(cap, 0);
+      sc.row.assign(cap, 0);
+    }
+  }
+
+#if GELMECH_HAS_LANES
+  // The contact rows with the law's lane form, one block of lane_block_rows rows at a time: (A) the entries in
+  // contact are listed in entry order (the overlap test is the scalar geometry's; an opened contact is reset as
+  // in the scalar path); (B) lane_width of them at a time, their geometry (gathered from the particle arrays) and
+  // the law are evaluated lane-wise, the last group padded with copies of the last contact that write to a
+  // scratch history; each contact's force is added to its row in list order, i.e. in the scalar path's order.
+  // Bitwise the scalar path's result.
+  void contact_rows_lanes() {
+    constexpr int W = lane_width;
+    using P = contact::lanes::pack<Real, W>;
+    const std::size_t n = p_.size();
+    const view q = make_view();
+    Real* const F = p_.f.data();
+    Real* const T = p_.torque.data();
+    Real* const hist0 = history_.data();
+    Real* const jbuf = jbuf_.data();
+    const Real* const meff = pair_meff_.data();
+    const Real* const reff = pair_reff_.data();
+    std::uint8_t* const active = active_.data();
+    const std::uint32_t* const offsets = nl_.offsets.data();
+    const std::uint32_t* const partner = nl_.partner.data();
+    const std::uint8_t* const shift = nl_.shift.data();
+    const std::uint32_t* const t_pos = nl_.t_pos.data();
+    const auto nblocks = static_cast<std::ptrdiff_t>((n + lane_block_rows - 1) / lane_block_rows);
+    GELMECH_OMP(omp parallel num_threads(nt_) if (par_))
+    {
+      lane_scratch& sc = lane_scratch_[static_cast<std::size_t>(detail::thread_id())];
+      std::uint32_t* const ent = sc.entry.data();
+      std::uint32_t* const row = sc.row.data();
+      GELMECH_OMP(omp for schedule(static))
+      for (std::ptrdiff_t bb = 0; bb < nblocks; ++bb) {
+        const std::size_t i0 = static_cast<std::size_t>(bb) * lane_block_rows;
+        const std::size_t i1 = std::min(n, i0 + lane_block_rows);
+        std::size_t k = 0;
+        for (std::size_t i = i0; i < i1; ++i) {
+          const Real* xi = q.x + 3 * i;
+          for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
+            const std::size_t j = partner[e];
+            const Real* xj = q.x + 3 * j;
+            const auto& sh = shift_table_[shift[e]];
+            const Real dx = xi[0] - (xj[0] + sh[0]);
+            const Real dy = xi[1] - (xj[1] + sh[1]);
+            const Real dz = xi[2] - (xj[2] + sh[2]);
+            const Real rsq = dx * dx + dy * dy + dz * dz;
+            const Real radsum = q.rad[i] + q.rad[j];
+            if (rsq < radsum * radsum) {
+              ent[k] = e;
+              row[k] = static_cast<std::uint32_t>(i);
+              ++k;
+            } else if (active[e]) {  // contact opened: history and partner-side forces reset
+              Real* hist = hist0 + std::size_t(e) * history_size;
+              for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
+              Real* jb = jbuf + 6 * std::size_t(t_pos[e]);
+              for (int d = 0; d < 6; ++d) jb[d] = 0;
+              active[e] = 0;
+            }
+          }
+          for (int d = 0; d < 3; ++d) F[3 * i + d] = T[3 * i + d] = 0;
+        }
+        for (std::size_t kk = 0; kk < k; kk += W) {
+          contact::lane_state<Real, W> s{};  // (filled lane by lane; the zeros are dead stores)
+          P dx{}, dy{}, dz{}, radsum{};
+          Real* hp[W];
+          for (int l = 0; l < W; ++l) {
+            const bool real_lane = kk + l < k;
+            const std::size_t c = real_lane ? kk + l : k - 1;
+            const std::size_t i = row[c], e = ent[c], j = partner[e];
+            const Real* xi = q.x + 3 * i;
+            const Real* xj = q.x + 3 * j;
+            const auto& sh = shift_table_[shift[e]];
+            dx[l] = xi[0] - (xj[0] + sh[0]);
+            dy[l] = xi[1] - (xj[1] + sh[1]);
+            dz[l] = xi[2] - (xj[2] + sh[2]);
+            radsum[l] = q.rad[i] + q.rad[j];
+            s.radius_i[l] = q.rad[i];
+            s.radius_j[l] = q.rad[j];
+            s.m_eff[l] = meff[e];
+            s.r_eff[l] = reff[e];
+            const Real* vi = q.v + 3 * i;
+            const Real* vj = q.v + 3 * j;
+            s.v_rel.x[l] = vi[0] - vj[0];
+            s.v_rel.y[l] = vi[1] - vj[1];
+            s.v_rel.z[l] = vi[2] - vj[2];
+            s.omega_i.x[l] = q.w[3 * i];
+            s.omega_i.y[l] = q.w[3 * i + 1];
+            s.omega_i.z[l] = q.w[3 * i + 2];
+            s.omega_j.x[l] = q.w[3 * j];
+            s.omega_j.y[l] = q.w[3 * j + 1];
+            s.omega_j.z[l] = q.w[3 * j + 2];
+            hp[l] = real_lane ? hist0 + e * history_size : sc.dummy.data();
+          }
+          const P rsq = dx * dx + dy * dy + dz * dz;
+          const P r = contact::lanes::sqrt(rsq);
+          const P rinv = Real(1) / r;
+          s.n = {dx * rinv, dy * rinv, dz * rinv};
+          s.rsq = rsq;
+          s.r = r;
+          s.delta = radsum - r;
+          s.dt = set_.dt;
+          contact::lane_out<Real, W> o;
+          Law::template apply_lanes<W>(coeffs_, s, hp, o);
+          const std::size_t valid = std::min<std::size_t>(W, k - kk);
+          for (std::size_t l = 0; l < valid; ++l) {
+            const std::size_t i = row[kk + l], e = ent[kk + l];
+            Real* f = F + 3 * i;
+            Real* t = T + 3 * i;
+            f[0] += o.force.x[l];
+            f[1] += o.force.y[l];
+            f[2] += o.force.z[l];
+            t[0] += o.torque_i.x[l];
+            t[1] += o.torque_i.y[l];
+            t[2] += o.torque_i.z[l];
+            Real* jb = jbuf + 6 * std::size_t(t_pos[e]);
+            jb[0] = -o.force.x[l];
+            jb[1] = -o.force.y[l];
+            jb[2] = -o.force.z[l];
+            jb[3] = o.torque_j.x[l];
+            jb[4] = o.torque_j.y[l];
+            jb[5] = o.torque_j.z[l];
+            active[e] = 1;
+          }
+        }
+      }
+    }
+  }
+#else
+  void contact_rows_lanes() {}
+#endif
 
   void apply_thermostat(std::size_t i) noexcept {
     if constexpr (Thermostat::present) {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 
@@ -27,6 +28,13 @@ struct constant {
   static void apply(const coeffs& c, const pair_state<Real>&, force_torque<Real>& out) noexcept {
     out.fn_cohesion = -c.F0;
   }
+#if GELMECH_HAS_LANES
+  static constexpr bool lanes_supported = true;
+  template <int W>
+  static void apply_lanes(const coeffs& c, const lane_state<Real, W>&, lane_out<Real, W>& out) noexcept {
+    out.fn_cohesion = lanes::broadcast<Real, W>(-c.F0);
+  }
+#endif
   /// Potential of the attraction, -F0 delta (zero at touching, falls as the overlap grows).
   static Real energy(const coeffs& c, Real delta) noexcept { return -c.F0 * delta; }
 };

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 
 namespace gelmech::contact::cohesion {
@@ -15,6 +16,11 @@ struct none {
   struct coeffs {};
   static coeffs mix(const params&) { return {}; }
   static void apply(const coeffs&, const pair_state<Real>&, force_torque<Real>&) noexcept {}
+#if GELMECH_HAS_LANES
+  static constexpr bool lanes_supported = true;
+  template <int W>
+  static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lane_out<Real, W>&) noexcept {}
+#endif
 };
 
 }  // namespace gelmech::contact::cohesion

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 
 namespace gelmech::contact::damping {
@@ -17,6 +18,15 @@ struct none {
   static void apply(const coeffs&, const pair_state<Real>&, force_torque<Real>&) noexcept {}
   /// Tangential damping coefficient (times m_eff) handed to the tangential piece.
   static constexpr Real tangential(const coeffs&, const pair_state<Real>&) noexcept { return Real(0); }
+#if GELMECH_HAS_LANES
+  static constexpr bool lanes_supported = true;
+  template <int W>
+  static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lane_out<Real, W>&) noexcept {}
+  template <int W>
+  static lanes::pack<Real, W> tangential_lanes(const coeffs&, const lane_state<Real, W>&) noexcept {
+    return lanes::pack<Real, W>{};
+  }
+#endif
 };
 
 }  // namespace gelmech::contact::damping

@@ -9,6 +9,8 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 
@@ -31,9 +33,20 @@ struct viscous {
     return {p.gamma_n, p.gamma_t};
   }
   static void apply(const coeffs& c, const pair_state<Real>& s, force_torque<Real>& out) noexcept {
-    out.fn_damping = -c.gamma_n * s.m_eff * s.v_rel.dot(s.n);
+    out.fn_damping = -c.gamma_n * s.m_eff * detail::dot3(s.v_rel, s.n);
   }
   static Real tangential(const coeffs& c, const pair_state<Real>& s) noexcept { return c.gamma_t * s.m_eff; }
+#if GELMECH_HAS_LANES
+  static constexpr bool lanes_supported = true;
+  template <int W>
+  static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lane_out<Real, W>& out) noexcept {
+    out.fn_damping = -c.gamma_n * s.m_eff * lanes::dot(s.v_rel, s.n);
+  }
+  template <int W>
+  static lanes::pack<Real, W> tangential_lanes(const coeffs& c, const lane_state<Real, W>& s) noexcept {
+    return c.gamma_t * s.m_eff;
+  }
+#endif
 };
 
 /// Undamped angular frequency of a Hookean pair, sqrt(k_n/m_eff).

@@ -24,10 +24,26 @@
 
 namespace gelmech::contact::detail {
 
+/// Dot product, squared norm and cross product with a fixed operation order: Eigen's reductions may associate
+/// differently with the surrounding expression and the target's packet size, and the law's lane form
+/// (contact/lanes.hpp) must repeat the scalar law's rounding exactly.
+template <class Real>
+inline Real dot3(const vec3<Real>& a, const vec3<Real>& b) noexcept {
+  return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
+}
+template <class Real>
+inline Real norm2(const vec3<Real>& a) noexcept {
+  return dot3(a, a);
+}
+template <class Real>
+inline vec3<Real> cross3(const vec3<Real>& a, const vec3<Real>& b) noexcept {
+  return vec3<Real>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+}
+
 /// Remove the component of h along the unit normal n.
 template <class Real>
 inline vec3<Real> tangent_part(const vec3<Real>& h, const vec3<Real>& n) noexcept {
-  return h - h.dot(n) * n;
+  return h - dot3(h, n) * n;
 }
 
 /// Carry a history vector into the tangent plane of the new normal n.
@@ -35,17 +51,22 @@ inline vec3<Real> tangent_part(const vec3<Real>& h, const vec3<Real>& n) noexcep
 /// rigid rotation of the pair leaves the stored spring unchanged; increment_then_project just projects.
 template <class Real>
 inline void rotate_into_plane(vec3<Real>& h, const vec3<Real>& n) noexcept {
-  const Real old2 = h.squaredNorm();
+  const Real old2 = norm2(h);
   if (old2 == Real(0)) return;
-  const Real hn = h.dot(n);
+  // 1/|h|^2 depends only on the stored history, not on this step's normal: it is computed while the contact
+  // geometry still is, which takes a division off the contact's critical path (and x = (h.n)^2/|h|^2 below
+  // becomes a product; it differs from the quotient by at most an ulp of x, x/2 < 5e-5: invisible in scale).
+  const Real inv_old2 = 1 / old2;
+  const Real hn = dot3(h, n);
   h -= hn * n;
   // |h - (h.n) n|^2 = |h|^2 - (h.n)^2 for unit n; h is nearly tangent (it was last step), so no cancellation.
-  const Real new2 = old2 - hn * hn;
+  const Real hn2 = hn * hn;
+  const Real new2 = old2 - hn2;
   if (!(new2 > Real(0))) return;
   // Restore the length: scale = sqrt(old2/new2) = (1 - x)^(-1/2), x = (h.n)^2/|h|^2. A contact turns by a tiny
   // angle per step, so x is tiny: the series 1 + x/2 + 3x^2/8 + 5x^3/16 (next term 35x^4/128 < eps/4 for
   // x < 1e-4) replaces the square root.
-  const Real x = hn * hn / old2;
+  const Real x = hn2 * inv_old2;
   const Real scale = x < Real(1e-4) ? Real(1) + x * (Real(0.5) + x * (Real(0.375) + x * Real(0.3125)))
                                     : std::sqrt(old2 / new2);
   h *= scale;

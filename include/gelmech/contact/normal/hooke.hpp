@@ -3,6 +3,7 @@
 
 #include <cstddef>
 
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 
@@ -27,6 +28,13 @@ struct hooke {
   static void apply(const coeffs& c, const pair_state<Real>& s, force_torque<Real>& out) noexcept {
     out.fn_elastic = c.k_n * s.delta;
   }
+#if GELMECH_HAS_LANES
+  static constexpr bool lanes_supported = true;
+  template <int W>
+  static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lane_out<Real, W>& out) noexcept {
+    out.fn_elastic = c.k_n * s.delta;
+  }
+#endif
   /// Elastic energy stored in the normal spring, k_n delta^2 / 2.
   static Real energy(const coeffs& c, Real delta) noexcept { return Real(0.5) * c.k_n * delta * delta; }
 };

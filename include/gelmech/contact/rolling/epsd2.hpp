@@ -11,6 +11,7 @@
 
 #include "gelmech/contact/convention.hpp"
 #include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 
@@ -60,7 +61,7 @@ struct epsd2 {
       m += k_r * s.dt * w_roll;  // LIGGGHTS: accumulated, never rotated with the contact
     }
     const Real m_crit = c.mu_r * l * cap;
-    const Real mmag2 = m.squaredNorm();
+    const Real mmag2 = detail::norm2(m);
     if (mmag2 > m_crit * m_crit) {
       m *= m_crit / std::sqrt(mmag2);
       out.rolling = true;
@@ -72,6 +73,34 @@ struct epsd2 {
     out.torque_i -= m;
     out.torque_j += m;
   }
+
+#if GELMECH_HAS_LANES
+  /// The lane form covers the objective (rotate-then-increment) conventions: the seed's.
+  static constexpr bool lanes_supported = Convention::rolling_update == history_update::rotate_then_increment;
+
+  /// apply<true> for W contacts; history[l] + offset holds contact l's torque. Lane l is bitwise apply()'s result.
+  template <int W>
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lanes::pack<Real, W> cap,
+                                                Real* const* history, std::size_t offset, lane_out<Real, W>& out) noexcept {
+    static_assert(lanes_supported, "epsd2::apply_lanes: this convention has no lane form");
+    using P = lanes::pack<Real, W>;
+    using V = lanes::v3<P>;
+    const P l = Real(Convention::rolling_lever_per_reff) * s.r_eff;
+    V m = lanes::gather3<Real, W>(history, offset);
+    const P k_r = c.k_t * l * l;
+    const V w = s.omega_i - s.omega_j;
+    const V w_roll = w - lanes::dot(w, s.n) * s.n;
+    lanes::rotate_into_plane(m, s.n);
+    m += (k_r * s.dt) * w_roll;
+    const P m_crit = c.mu_r * l * cap;
+    const P mmag2 = lanes::squared_norm(m);
+    const auto capped = mmag2 > m_crit * m_crit;
+    if (lanes::any(capped)) m = lanes::where(capped, (m_crit / lanes::sqrt(mmag2)) * m, m);
+    lanes::scatter3<Real, W>(m, history, offset);
+    out.torque_i -= m;
+    out.torque_j += m;
+  }
+#endif
 
   /// Elastic energy in the rolling spring, |M_r|^2 / (2 k_r).
   static Real energy(const coeffs& c, const pair_state<Real>& s, const Real* history) noexcept {

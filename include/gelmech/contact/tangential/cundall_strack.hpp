@@ -10,6 +10,7 @@
 
 #include "gelmech/contact/convention.hpp"
 #include "gelmech/contact/detail/vector_ops.hpp"
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 
@@ -41,7 +42,7 @@ struct cundall_strack {
       lever_j -= Real(0.5) * s.delta;
     }
     const vec3<Real> wr = lever_i * s.omega_i + lever_j * s.omega_j;
-    return s.v_rel - s.v_rel.dot(s.n) * s.n - wr.cross(s.n);
+    return s.v_rel - detail::dot3(s.v_rel, s.n) * s.n - detail::cross3(wr, s.n);
   }
 
   /// damp_t = gamma_t m_eff [force/velocity]; cap = normal force bounding friction (>= 0) [force].
@@ -69,10 +70,10 @@ struct cundall_strack {
     bool rewritten = false;
     if constexpr (Convention::damping_in_trial_force) {
       ft = -c.k_t * h - damp_t * vt;
-      const Real fmag2 = ft.squaredNorm();
+      const Real fmag2 = detail::norm2(ft);
       if (fmag2 > f_crit * f_crit) {
         out.sliding = true;
-        if (Convention::empty_history_capped_gives_zero && h.squaredNorm() == Real(0)) {
+        if (Convention::empty_history_capped_gives_zero && detail::norm2(h) == Real(0)) {
           ft.setZero();  // LAMMPS: a zero spring with damping above the cap gives no tangential force
         } else {
           ft *= f_crit / std::sqrt(fmag2);
@@ -83,7 +84,7 @@ struct cundall_strack {
     } else {
       // Spring-only Coulomb test; damping only while sticking (LIGGGHTS 3.8.0).
       ft = -c.k_t * h;
-      const Real fmag2 = ft.squaredNorm();
+      const Real fmag2 = detail::norm2(ft);
       if (fmag2 > f_crit * f_crit) {
         h *= f_crit / std::sqrt(fmag2);
         ft = -c.k_t * h;
@@ -98,10 +99,54 @@ struct cundall_strack {
       stored = h;
     }
     out.force += ft;
-    const vec3<Real> tor = s.n.cross(ft);
+    const vec3<Real> tor = detail::cross3(s.n, ft);
     out.torque_i -= (s.radius_i - Real(0.5) * s.delta) * tor;
     out.torque_j -= (s.radius_j - Real(0.5) * s.delta) * tor;
   }
+
+#if GELMECH_HAS_LANES
+  /// The lane form covers the objective conventions (rotate-then-increment, damping in the trial force, no engine
+  /// quirks): the seed's. Laws in the engines' conventions use the scalar path.
+  static constexpr bool lanes_supported =
+      Convention::tangential_update == history_update::rotate_then_increment && Convention::damping_in_trial_force &&
+      !Convention::frame_update_threshold && !Convention::empty_history_capped_gives_zero;
+
+  /// apply<true> for W contacts; history[l] + offset holds contact l's spring. Lane l is bitwise apply()'s result.
+  template <int W>
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lanes::pack<Real, W> damp_t,
+                                                lanes::pack<Real, W> cap, Real* const* history, std::size_t offset,
+                                                lane_out<Real, W>& out) noexcept {
+    static_assert(lanes_supported, "cundall_strack::apply_lanes: this convention has no lane form");
+    using P = lanes::pack<Real, W>;
+    using V = lanes::v3<P>;
+    P lever_i = s.radius_i, lever_j = s.radius_j;
+    if constexpr (Convention::contact_radius_velocity) {
+      lever_i -= Real(0.5) * s.delta;
+      lever_j -= Real(0.5) * s.delta;
+    }
+    const V wr = lever_i * s.omega_i + lever_j * s.omega_j;
+    const V vt = (s.v_rel - lanes::dot(s.v_rel, s.n) * s.n) - lanes::cross(wr, s.n);
+    const P f_crit = c.mu * cap;
+    V h = lanes::gather3<Real, W>(history, offset);
+    lanes::rotate_into_plane(h, s.n);
+    h += s.dt * vt;
+    V ft = -c.k_t * h - damp_t * vt;
+    const P fmag2 = lanes::squared_norm(ft);
+    const auto sliding = fmag2 > f_crit * f_crit;
+    if (lanes::any(sliding)) {
+      const V ft_capped = (f_crit / lanes::sqrt(fmag2)) * ft;
+      const V h_capped = {-(ft_capped.x + damp_t * vt.x) / c.k_t, -(ft_capped.y + damp_t * vt.y) / c.k_t,
+                          -(ft_capped.z + damp_t * vt.z) / c.k_t};
+      ft = lanes::where(sliding, ft_capped, ft);
+      h = lanes::where(sliding, h_capped, h);
+    }
+    lanes::scatter3<Real, W>(h, history, offset);
+    out.force += ft;
+    const V tor = lanes::cross(s.n, ft);
+    out.torque_i -= (s.radius_i - Real(0.5) * s.delta) * tor;
+    out.torque_j -= (s.radius_j - Real(0.5) * s.delta) * tor;
+  }
+#endif
 
   /// Elastic energy in the tangential spring, k_t |s|^2 / 2.
   static Real energy(const coeffs& c, const Real* history) noexcept {

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 
+#include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/types.hpp"
 
 namespace gelmech::contact::tangential {
@@ -16,6 +17,12 @@ struct none {
   static coeffs mix(const params&) { return {}; }
   template <bool Update = true>
   static void apply(const coeffs&, const pair_state<Real>&, Real, Real, Real*, force_torque<Real>&) noexcept {}
+#if GELMECH_HAS_LANES
+  static constexpr bool lanes_supported = true;
+  template <int W>
+  static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lanes::pack<Real, W>, lanes::pack<Real, W>,
+                          Real* const*, std::size_t, lane_out<Real, W>&) noexcept {}
+#endif
 };
 
 }  // namespace gelmech::contact::tangential
