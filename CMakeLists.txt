@@ -15,6 +15,12 @@ option(GELMECH_BUILD_TESTS "Build the gelmech tests" ${PROJECT_IS_TOP_LEVEL})
 option(GELMECH_BUILD_BENCH "Build the gelmech benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(GELMECH_BUILD_EXAMPLES "Build the gelmech examples" ${PROJECT_IS_TOP_LEVEL})
 option(GELMECH_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(GELMECH_NATIVE "Compile gelmech's own programs (tests, examples, bench) for this machine's CPU: \
+-march=native with floating-point contraction off (no FMA), which kept the DEM trajectories bitwise those of a portable \
+build in every comparison made (docs/performance.md)" OFF)
+if(GELMECH_NATIVE)
+  add_compile_options(-march=native -ffp-contract=off)
+endif()
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -22,7 +22,9 @@ wall time, so its ratio is the more stable estimate of the work each code does.
 
 OpenMP's wait policy matters on a shared machine: libgomp's threads spin at barriers by default and run many
 times slower when another process wants the core; --wait-policies times gelmech's multi-threaded runs once per
-listed OMP_WAIT_POLICY ("default" = as inherited from the environment).
+listed OMP_WAIT_POLICY ("default" = as inherited from the environment; "SPIN<n>" = OMP_WAIT_POLICY unset and
+GOMP_SPINCOUNT=n: threads spin n iterations, a few microseconds for n = 10000, before they sleep, which keeps
+the wake-up cost of back-to-back parallel loops low without burning a shared core for long).
 """
 import argparse
 import json
@@ -231,7 +233,7 @@ def main():
     ap.add_argument("--laws", default="seed,lammps", help="gelmech laws to time (seed: contact::seed_law; "
                     "lammps: contact::lammps_law, gel.in's model exactly)")
     ap.add_argument("--wait-policies", default="default", help="OMP_WAIT_POLICY values for gelmech's 2-thread "
-                    "runs, comma-separated; 'default' = inherited")
+                    "runs, comma-separated; 'default' = inherited, 'SPIN<n>' = GOMP_SPINCOUNT=n")
     ap.add_argument("--work", default=None, help="work directory [<build>/bench/dem/compare]")
     ap.add_argument("--lmp", default="lmp")
     ap.add_argument("--mpirun", default="mpirun")
@@ -331,7 +333,10 @@ def main():
                 cmd = [benches[label], data, "--steps", str(a.steps), "--threads", str(par), "--reps", "1", "--law", law,
                        "--V0", repr(a.V0), "--skin", repr(a.skin)]
                 env = dict(os.environ)
-                if pol and pol != "default":
+                if pol.startswith("SPIN"):  # libgomp's default policy with a bounded spin: GOMP_SPINCOUNT
+                    env.pop("OMP_WAIT_POLICY", None)
+                    env["GOMP_SPINCOUNT"] = pol[len("SPIN"):]
+                elif pol and pol != "default":
                     env["OMP_WAIT_POLICY"] = pol
                 out, _ = run(cmd, work, env, os.path.join(work, "gelmech%s_%s_t%d%s_r%d.log" % (label, law, par, pol, rep)))
                 r = parse_gelmech(out)

@@ -63,12 +63,11 @@ class system {
   /// LAMMPS mode: pairs through the periodic boundary evaluated from both sides (see lammps_convention).
   static constexpr bool two_sided = Law::convention::two_sided_periodic_pairs && (Law::history_size > 0);
   /// Contacts evaluated per law call (the lane form, contact/lanes.hpp): GELMECH_CONTACT_LANES if defined, else
-  /// one vector register of Reals (SSE2: 2 doubles; AVX: 4; AVX-512: 8). Results do not depend on it.
+  /// one vector register of Reals, at most 32 bytes (SSE2: 2 doubles; AVX: 4; AVX-512 too: 8 lanes measured
+  /// slower than 4 on the gel bench, docs/performance.md). Results do not depend on it.
 #if GELMECH_HAS_LANES
 #ifdef GELMECH_CONTACT_LANES
   static constexpr int lane_width = GELMECH_CONTACT_LANES;
-#elif defined(__AVX512F__)
-  static constexpr int lane_width = static_cast<int>(64 / sizeof(Real));
 #elif defined(__AVX__)
   static constexpr int lane_width = static_cast<int>(32 / sizeof(Real));
 #else
