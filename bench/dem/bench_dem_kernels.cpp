@@ -1,4 +1,5 @@
 // Microbenchmarks of the DEM kernels (Google Benchmark), BM_dem_<kernel>/<N>:
+//   law_seed_lanes<W>/<pairs>  the seed law's lane form on the same contacts, W per call (4 only in AVX builds);
 //   law_<pieces>/<pairs>    contact::law::apply on prepared pair states, one piece combination at a time, with a
 //                           hand-written loop beside the laws whose pieces it reproduces: equal times = the
 //                           absent (`none`) pieces and the composition cost nothing;
@@ -121,6 +122,60 @@ void BM_law(benchmark::State& st) {
   st.counters["pairs/s"] = benchmark::Counter(double(m) * double(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["history"] = double(Law::history_size);
 }
+
+#if GELMECH_HAS_LANES
+/// The same contacts through the law's lane form, W per call (what the DEM kernel's pair loop does).
+template <class Law, int W>
+void BM_law_lanes(benchmark::State& st) {
+  using P = c::lanes::pack<R, W>;
+  const auto m = static_cast<std::size_t>(st.range(0)) / W * W;
+  const auto coeffs = Law::mix(params_of<Law>());
+  const pair_set p = make_pairs(m, Law::history_size);
+  std::vector<c::lane_state<R, W>> groups(m / W);
+  for (std::size_t b = 0; b < m / W; ++b)
+    for (int l = 0; l < W; ++l) {
+      const auto& s = p.states[b * W + std::size_t(l)];
+      auto& t = groups[b];
+      auto put = [l](c::lanes::v3<P>& v, const vec3& x) {
+        v.x[l] = x[0];
+        v.y[l] = x[1];
+        v.z[l] = x[2];
+      };
+      put(t.n, s.n);
+      put(t.v_rel, s.v_rel);
+      put(t.omega_i, s.omega_i);
+      put(t.omega_j, s.omega_j);
+      t.rsq[l] = s.rsq;
+      t.r[l] = s.r;
+      t.delta[l] = s.delta;
+      t.radius_i[l] = s.radius_i;
+      t.radius_j[l] = s.radius_j;
+      t.m_eff[l] = s.m_eff;
+      t.r_eff[l] = s.r_eff;
+      t.dt = s.dt;
+    }
+  std::vector<R> hist = p.history0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    std::memcpy(hist.data(), p.history0.data(), hist.size() * sizeof(R));
+    st.ResumeTiming();
+    P f{}, t{};
+    for (std::size_t b = 0; b < m / W; ++b) {
+      R* hp[W];
+      for (int l = 0; l < W; ++l) hp[l] = hist.data() + (b * W + std::size_t(l)) * Law::history_size;
+      c::lane_out<R, W> out;
+      Law::template apply_lanes<W>(coeffs, groups[b], hp, out);
+      f += out.force.x + out.force.y + out.force.z;
+      t += out.torque_i.x + out.torque_i.y + out.torque_i.z;
+    }
+    benchmark::DoNotOptimize(f);
+    benchmark::DoNotOptimize(t);
+    benchmark::ClobberMemory();
+  }
+  st.counters["pairs/s"] = benchmark::Counter(double(m) * double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["lanes"] = W;
+}
+#endif
 
 /// Hand-written Hooke: out.force = k_n delta n, nothing else. The baseline of BM_dem_law_hooke.
 void BM_handwritten_hooke(benchmark::State& st) {
@@ -268,6 +323,12 @@ BENCHMARK(BM_handwritten_hooke_cohesion_damping)
 GELMECH_LAW_BENCH("hooke_cohesion_damping_tangential", hooke_cohesion_damping_tangential);
 GELMECH_LAW_BENCH("seed", seed);
 GELMECH_LAW_BENCH("lammps", lammps);
+#if GELMECH_HAS_LANES
+BENCHMARK_TEMPLATE(BM_law_lanes, seed, 2)->Name("BM_dem_law_seed_lanes2")->Arg(4096)->Arg(65536)->Unit(benchmark::kMicrosecond);
+#if defined(__AVX__)
+BENCHMARK_TEMPLATE(BM_law_lanes, seed, 4)->Name("BM_dem_law_seed_lanes4")->Arg(4096)->Arg(65536)->Unit(benchmark::kMicrosecond);
+#endif
+#endif
 BENCHMARK(BM_neighbor_build)->Name("BM_dem_neighbor_build")->Arg(4096)->Arg(20480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_system_step)->Name("BM_dem_system_step")->Arg(4096)->Arg(20480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_integrate)->Name("BM_dem_integrate")->Arg(4096)->Arg(20480)->Unit(benchmark::kMicrosecond);
