@@ -132,28 +132,7 @@ void BM_law_lanes(benchmark::State& st) {
   const auto coeffs = Law::mix(params_of<Law>());
   const pair_set p = make_pairs(m, Law::history_size);
   std::vector<c::lane_state<R, W>> groups(m / W);
-  for (std::size_t b = 0; b < m / W; ++b)
-    for (int l = 0; l < W; ++l) {
-      const auto& s = p.states[b * W + std::size_t(l)];
-      auto& t = groups[b];
-      auto put = [l](c::lanes::v3<P>& v, const vec3& x) {
-        v.x[l] = x[0];
-        v.y[l] = x[1];
-        v.z[l] = x[2];
-      };
-      put(t.n, s.n);
-      put(t.v_rel, s.v_rel);
-      put(t.omega_i, s.omega_i);
-      put(t.omega_j, s.omega_j);
-      t.rsq[l] = s.rsq;
-      t.r[l] = s.r;
-      t.delta[l] = s.delta;
-      t.radius_i[l] = s.radius_i;
-      t.radius_j[l] = s.radius_j;
-      t.m_eff[l] = s.m_eff;
-      t.r_eff[l] = s.r_eff;
-      t.dt = s.dt;
-    }
+  for (std::size_t b = 0; b < m / W; ++b) groups[b] = c::to_lanes<R, W>(p.states.data() + b * W);
   std::vector<R> hist = p.history0;
   for (auto _ : st) {
     st.PauseTiming();

@@ -97,32 +97,16 @@ void check_lanes(const typename Law::params& params, int samples) {
       Law::template apply<true>(coeffs, in[l].s, ref_hist[l].data(), ref[l]);
     }
     // lanes
-    lane_state<Real, W> s;
-    auto put3 = [&](lanes::v3<P>& v, int l, const vec3<Real>& x) {
-      v.x[l] = x[0];
-      v.y[l] = x[1];
-      v.z[l] = x[2];
-    };
+    std::array<pair_state<Real>, W> states;
     std::array<std::vector<Real>, W> hist;
     Real* hp[W];
     for (int l = 0; l < W; ++l) {
-      const auto& c = in[l].s;
-      put3(s.n, l, c.n);
-      put3(s.v_rel, l, c.v_rel);
-      put3(s.omega_i, l, c.omega_i);
-      put3(s.omega_j, l, c.omega_j);
-      s.rsq[l] = c.rsq;
-      s.r[l] = c.r;
-      s.delta[l] = c.delta;
-      s.radius_i[l] = c.radius_i;
-      s.radius_j[l] = c.radius_j;
-      s.m_eff[l] = c.m_eff;
-      s.r_eff[l] = c.r_eff;
+      states[l] = in[l].s;
       hist[l] = in[l].history;
       hist[l].push_back(0);  // no zero-size vector: data() must be usable
       hp[l] = hist[l].data();
     }
-    s.dt = in[0].s.dt;
+    const lane_state<Real, W> s = to_lanes<Real, W>(states.data());
     lane_out<Real, W> out;
     Law::template apply_lanes<W>(coeffs, s, hp, out);
     for (int l = 0; l < W; ++l) {

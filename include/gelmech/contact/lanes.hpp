@@ -151,6 +151,32 @@ struct lane_state {
   lanes::v3<P> v_rel, omega_i, omega_j;
   Real dt;
 };
+/// Packs W contacts' pair states (s[0..W-1]) into one lane_state; dt is taken from s[0].
+template <class Real, int W>
+lane_state<Real, W> to_lanes(const pair_state<Real>* s) noexcept {
+  lane_state<Real, W> t{};
+  auto put = [](lanes::v3<lanes::pack<Real, W>>& v, int l, const vec3<Real>& x) {
+    v.x[l] = x[0];
+    v.y[l] = x[1];
+    v.z[l] = x[2];
+  };
+  for (int l = 0; l < W; ++l) {
+    put(t.n, l, s[l].n);
+    put(t.v_rel, l, s[l].v_rel);
+    put(t.omega_i, l, s[l].omega_i);
+    put(t.omega_j, l, s[l].omega_j);
+    t.rsq[l] = s[l].rsq;
+    t.r[l] = s[l].r;
+    t.delta[l] = s[l].delta;
+    t.radius_i[l] = s[l].radius_i;
+    t.radius_j[l] = s[l].radius_j;
+    t.m_eff[l] = s[l].m_eff;
+    t.r_eff[l] = s[l].r_eff;
+  }
+  t.dt = s[0].dt;
+  return t;
+}
+
 template <class Real, int W>
 struct lane_out {
   using P = lanes::pack<Real, W>;

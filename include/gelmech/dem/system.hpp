@@ -674,17 +674,7 @@ class system {
         Real* hist = hist0 + std::size_t(e) * history_size;
         Real* jb = jbuf + 6 * std::size_t(t_pos[e]);  // scattered stores here, sequential loads in the gather
         if (!geometry(q, i, j, shift[e], e, s)) {
-          if (active[e]) {  // contact opened: history and partner-side forces reset
-            if constexpr (Update) {
-              for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
-              if constexpr (two_sided) {
-                if (shift[e] != no_shift)
-                  for (std::size_t h = 0; h < history_size; ++h) history_j_[std::size_t(e) * history_size + h] = 0;
-              }
-            }
-            for (int k = 0; k < 6; ++k) jb[k] = 0;
-            active[e] = 0;
-          }
+          if (active[e]) open_contact<Update>(e);
           continue;
         }
         contact::force_torque<Real> out;
@@ -773,6 +763,23 @@ class system {
     }
   }
 
+  // Entry e was in contact and is not any more: its history (only when the step advances it) and its
+  // partner-side forces are reset (both pair-loop paths).
+  template <bool Update>
+  void open_contact(std::uint32_t e) noexcept {
+    if constexpr (Update) {
+      Real* hist = history_.data() + std::size_t(e) * history_size;
+      for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
+      if constexpr (two_sided) {
+        if (nl_.shift[e] != no_shift)
+          for (std::size_t h = 0; h < history_size; ++h) history_j_[std::size_t(e) * history_size + h] = 0;
+      }
+    }
+    Real* jb = jbuf_.data() + 6 * std::size_t(nl_.t_pos[e]);
+    for (int d = 0; d < 6; ++d) jb[d] = 0;
+    active_[e] = 0;
+  }
+
   void size_lane_scratch() {
     const std::size_t n = p_.size();
     std::size_t most = 0;
@@ -840,12 +847,8 @@ class system {
               ent[k] = e;
               row[k] = static_cast<std::uint32_t>(i);
               ++k;
-            } else if (active[e]) {  // contact opened: history and partner-side forces reset
-              Real* hist = hist0 + std::size_t(e) * history_size;
-              for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
-              Real* jb = jbuf + 6 * std::size_t(t_pos[e]);
-              for (int d = 0; d < 6; ++d) jb[d] = 0;
-              active[e] = 0;
+            } else if (active[e]) {
+              open_contact<true>(e);
             }
           }
           for (int d = 0; d < 3; ++d) F[3 * i + d] = T[3 * i + d] = 0;
