@@ -36,6 +36,7 @@ namespace {
 
 struct result {
   int threads;
+  int lanes;  // contacts per law call (system::lanes_in_use())
   double seconds, cpu_seconds, ns_per_particle_step, z_start, z_end, rebuild_ms;
   std::size_t steps, particles, rebuilds, entries, contacts;
   std::uint64_t state_hash;
@@ -79,18 +80,22 @@ double median(std::vector<double> v) {
 
 template <class Law, class Thermostat>
 result run_one(const scene& s, const typename Law::params& lp, const gel_parameters& g, Thermostat th, int threads,
-               std::size_t steps, int sort_every, bool time_rebuild) {
+               std::size_t steps, int sort_every, bool time_rebuild, const std::string& lanes) {
 #if defined(_OPENMP)
   omp_set_num_threads(threads);
 #endif
   using clock = std::chrono::steady_clock;
-  gelmech::dem::system<Law, Thermostat> sys(s.particles, s.box, lp, make_settings(g, sort_every), std::move(th));
+  auto set = make_settings(g, sort_every);
+  set.lane_dispatch = lanes == "auto";
+  set.contact_lanes = lanes != "scalar";
+  gelmech::dem::system<Law, Thermostat> sys(s.particles, s.box, lp, set, std::move(th));
   sys.set_group_velocity(1, {0, 0, g.V0});
   sys.set_group_velocity(2, {0, 0, -g.V0});
   result r{};
   r.threads = threads;
   r.steps = steps;
   r.particles = s.particles.size();
+  r.lanes = sys.lanes_in_use();
   r.z_start = mean_coordination(sys);
   r.entries = sys.neighbors().entries();
   std::size_t contacts = 0;
@@ -145,6 +150,11 @@ int main(int argc, char** argv) {
   app.add_option("--sort-every", sort_every, "spatial sort every this many rebuilds (0 = never)")->capture_default_str();
   app.add_flag("--no-thermostat", no_thermostat, "no Langevin thermostat (to isolate its cost)");
   app.add_flag("--time-rebuild", time_rebuild, "also time one forced neighbour rebuild after each window");
+  std::string lanes = "auto";
+  app.add_option("--lanes", lanes,
+                 "pair loop: auto (the law's lane form, AVX2 lanes if the CPU has them in a baseline build), "
+                 "baseline (the build target's lanes), scalar (one contact per law call)")
+      ->check(CLI::IsMember({"auto", "baseline", "scalar"}))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   scene s = load(data);
@@ -172,16 +182,16 @@ int main(int argc, char** argv) {
     for (int t : threads) {
       result r;
       if (law == "seed") {
-        r = no_thermostat ? run_one<seed_law>(s, seed_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild)
-                          : run_one<seed_law>(s, seed_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild);
+        r = no_thermostat ? run_one<seed_law>(s, seed_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild, lanes)
+                          : run_one<seed_law>(s, seed_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild, lanes);
       } else {
-        r = no_thermostat ? run_one<lammps_law>(s, lammps_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild)
-                          : run_one<lammps_law>(s, lammps_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild);
+        r = no_thermostat ? run_one<lammps_law>(s, lammps_params(g), g, gelmech::dem::no_thermostat{}, t, steps, sort_every, time_rebuild, lanes)
+                          : run_one<lammps_law>(s, lammps_params(g), g, make_thermostat(g), t, steps, sort_every, time_rebuild, lanes);
       }
       std::printf("RESULT law=%s thermostat=%s threads=%d rep=%d steps=%zu particles=%zu seconds=%.6f cpu_seconds=%.6f "
-                  "ns_per_particle_step=%.3f z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f entries=%zu contacts=%zu state_hash=%016llx\n",
+                  "ns_per_particle_step=%.3f lanes=%d z_start=%.4f z_end=%.4f rebuilds=%zu rebuild_ms=%.3f entries=%zu contacts=%zu state_hash=%016llx\n",
                   law.c_str(), no_thermostat ? "none" : "langevin", r.threads, rep, r.steps, r.particles, r.seconds, r.cpu_seconds,
-                  r.ns_per_particle_step, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms, r.entries, r.contacts,
+                  r.ns_per_particle_step, r.lanes, r.z_start, r.z_end, r.rebuilds, r.rebuild_ms, r.entries, r.contacts,
                   static_cast<unsigned long long>(r.state_hash));
       std::fflush(stdout);
       all[t].push_back(r);

@@ -240,36 +240,53 @@ TEST_CASE("dem::system: the pair loop's lane form gives bitwise the one-contact-
   const double L = 10.0, H = 10.0;
   auto ps = random_gas<double>(300, L, H, 8, 0.05);
   const dem::langevin<double> th({(0.6 * 0.02) * (0.6 * 0.02), 50.0, true, 99});
-  auto run = [&](bool lanes, int threads) {
+  auto run = [&](bool lanes, int threads, bool dispatch = true) {
     auto st = default_settings(0.05, 0.2);
     st.sort_every = 3;
     st.threads = threads;
     st.parallel_threshold = 0;
     st.contact_lanes = lanes;
+    st.lane_dispatch = dispatch;
     auto sys = std::make_unique<S>(ps, periodic_box(L, H), seed_params, st, th);
     sys->run(2000);
     return sys;
   };
   const auto scalar = run(false, 1);
-  const auto lanes = run(true, 1);
+  CHECK(scalar->lanes_in_use() == 1);
   const auto& a = scalar->state();
-  const auto& b = lanes->state();
-  CHECK(a.x == b.x);
-  CHECK(a.v == b.v);
-  CHECK(a.omega == b.omega);
-  CHECK(a.f == b.f);
-  CHECK(a.torque == b.torque);
-  const auto ra = scalar->contact_records(), rb = lanes->contact_records();
-  REQUIRE(ra.size() == rb.size());
+  const auto ra = scalar->contact_records();
   CHECK(ra.size() > 100);  // a scene with contacts to compare
-  bool same_histories = true;
-  for (std::size_t k = 0; k < ra.size(); ++k)
-    same_histories = same_histories && ra[k].id_i == rb[k].id_i && ra[k].id_j == rb[k].id_j &&
-                     ra[k].history == rb[k].history;
-  CHECK(same_histories);
+  auto check_same = [&](const S& other) {
+    const auto& b = other.state();
+    CHECK(a.x == b.x);
+    CHECK(a.v == b.v);
+    CHECK(a.omega == b.omega);
+    CHECK(a.f == b.f);
+    CHECK(a.torque == b.torque);
+    const auto rb = other.contact_records();
+    REQUIRE(ra.size() == rb.size());
+    bool same_histories = true;
+    for (std::size_t k = 0; k < ra.size(); ++k)
+      same_histories = same_histories && ra[k].id_i == rb[k].id_i && ra[k].id_j == rb[k].id_j &&
+                       ra[k].history == rb[k].history;
+    CHECK(same_histories);
+  };
+  SUBCASE("the build target's lanes") {
+    const auto lanes = run(true, 1, false);
+    CHECK(lanes->lanes_in_use() == S::lane_width);
+    check_same(*lanes);
+  }
+  SUBCASE("the lanes chosen at run time (AVX2 on a CPU that has it, in a baseline x86-64 build)") {
+    const auto lanes = run(true, 1, true);
+    MESSAGE("lanes in use: " << lanes->lanes_in_use());
+    CHECK((lanes->lanes_in_use() == S::lane_width || lanes->lanes_in_use() == S::dispatch_lane_width));
+    check_same(*lanes);
+  }
 #if defined(_OPENMP)
-  const auto lanes2 = run(true, 2);
-  CHECK(lanes2->state().x == a.x);
-  CHECK(lanes2->state().omega == a.omega);
+  SUBCASE("two threads") {
+    const auto lanes2 = run(true, 2);
+    CHECK(lanes2->state().x == a.x);
+    CHECK(lanes2->state().omega == a.omega);
+  }
 #endif
 }

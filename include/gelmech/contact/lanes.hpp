@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "gelmech/contact/types.hpp"
+#include "gelmech/core/attributes.hpp"
 
 #if defined(__GNUC__) || defined(__clang__)
 #define GELMECH_HAS_LANES 1
@@ -40,7 +41,7 @@ template <class Real, int W>
 using pack = typename pack_of<Real, W>::type;
 
 template <class Real, int W>
-inline pack<Real, W> broadcast(Real x) noexcept {
+GELMECH_ALWAYS_INLINE pack<Real, W> broadcast(Real x) noexcept {
   pack<Real, W> p;
   for (int l = 0; l < W; ++l) p[l] = x;
   return p;
@@ -52,7 +53,7 @@ template <class P>
 inline constexpr int width_of = static_cast<int>(sizeof(P) / sizeof(real_of<P>));
 
 template <class P>
-inline P sqrt(P v) noexcept {
+GELMECH_ALWAYS_INLINE P sqrt(P v) noexcept {
   using Real = real_of<P>;
   constexpr int W = width_of<P>;
 #if defined(__AVX__)
@@ -83,12 +84,12 @@ inline P sqrt(P v) noexcept {
 }
 
 template <class Mask, class P>
-inline P where(Mask m, P a, P b) noexcept {
+GELMECH_ALWAYS_INLINE P where(Mask m, P a, P b) noexcept {
   return m ? a : b;
 }
 
 template <class Mask>
-inline bool any(Mask m) noexcept {
+GELMECH_ALWAYS_INLINE bool any(Mask m) noexcept {
   constexpr int W = static_cast<int>(sizeof(Mask) / sizeof(m[0]));
   bool r = false;
   for (int l = 0; l < W; ++l) r |= (m[l] != 0);
@@ -101,31 +102,31 @@ struct v3 {
   v3& operator+=(const v3& o) noexcept { x += o.x; y += o.y; z += o.z; return *this; }
   v3& operator-=(const v3& o) noexcept { x -= o.x; y -= o.y; z -= o.z; return *this; }
 };
-template <class P> inline v3<P> operator+(const v3<P>& a, const v3<P>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class P> inline v3<P> operator-(const v3<P>& a, const v3<P>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class P> inline v3<P> operator*(P s, const v3<P>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
-template <class P> inline v3<P> operator*(const real_of<P>& s, const v3<P>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
-template <class P> inline v3<P> operator-(const v3<P>& a) noexcept { return {-a.x, -a.y, -a.z}; }
-template <class P> inline P dot(const v3<P>& a, const v3<P>& b) noexcept { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
-template <class P> inline P squared_norm(const v3<P>& a) noexcept { return dot(a, a); }
-template <class P> inline v3<P> cross(const v3<P>& a, const v3<P>& b) noexcept {
+template <class P> GELMECH_ALWAYS_INLINE v3<P> operator+(const v3<P>& a, const v3<P>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class P> GELMECH_ALWAYS_INLINE v3<P> operator-(const v3<P>& a, const v3<P>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class P> GELMECH_ALWAYS_INLINE v3<P> operator*(P s, const v3<P>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+template <class P> GELMECH_ALWAYS_INLINE v3<P> operator*(const real_of<P>& s, const v3<P>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+template <class P> GELMECH_ALWAYS_INLINE v3<P> operator-(const v3<P>& a) noexcept { return {-a.x, -a.y, -a.z}; }
+template <class P> GELMECH_ALWAYS_INLINE P dot(const v3<P>& a, const v3<P>& b) noexcept { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+template <class P> GELMECH_ALWAYS_INLINE P squared_norm(const v3<P>& a) noexcept { return dot(a, a); }
+template <class P> GELMECH_ALWAYS_INLINE v3<P> cross(const v3<P>& a, const v3<P>& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <class P, class Mask> inline v3<P> where(Mask m, const v3<P>& a, const v3<P>& b) noexcept {
+template <class P, class Mask> GELMECH_ALWAYS_INLINE v3<P> where(Mask m, const v3<P>& a, const v3<P>& b) noexcept {
   return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
 }
 template <class Real, int W>
-inline v3<pack<Real, W>> gather3(Real* const* p, std::size_t offset) noexcept {
+GELMECH_ALWAYS_INLINE v3<pack<Real, W>> gather3(Real* const* p, std::size_t offset) noexcept {
   v3<pack<Real, W>> r;
   for (int l = 0; l < W; ++l) { r.x[l] = p[l][offset]; r.y[l] = p[l][offset + 1]; r.z[l] = p[l][offset + 2]; }
   return r;
 }
 template <class Real, int W>
-inline void scatter3(const v3<pack<Real, W>>& v, Real* const* p, std::size_t offset) noexcept {
+GELMECH_ALWAYS_INLINE void scatter3(const v3<pack<Real, W>>& v, Real* const* p, std::size_t offset) noexcept {
   for (int l = 0; l < W; ++l) { p[l][offset] = v.x[l]; p[l][offset + 1] = v.y[l]; p[l][offset + 2] = v.z[l]; }
 }
 template <class P>
-inline void rotate_into_plane(v3<P>& h, const v3<P>& n) noexcept {
+GELMECH_ALWAYS_INLINE void rotate_into_plane(v3<P>& h, const v3<P>& n) noexcept {
   using Real = real_of<P>;
   const P old2 = squared_norm(h);
   const P inv_old2 = Real(1) / old2;

@@ -29,6 +29,24 @@
 #include "gelmech/dem/neighbor_list.hpp"
 #include "gelmech/dem/particles.hpp"
 
+// Run-time choice of 32-byte lanes (AVX2) in builds for baseline x86-64 (GCC/Clang): the pair loop is compiled
+// twice, for the baseline and for AVX2 (without FMA), and system picks by CPU. Off when the target has AVX
+// already (its lane_width is 32 bytes), when GELMECH_CONTACT_LANES fixes the width, or with
+// GELMECH_NO_LANE_DISPATCH.
+#if GELMECH_HAS_LANES && (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__) && !defined(__AVX__) && \
+    !defined(GELMECH_CONTACT_LANES) && !defined(GELMECH_NO_LANE_DISPATCH)
+#define GELMECH_LANE_DISPATCH 1
+#else
+#define GELMECH_LANE_DISPATCH 0
+#endif
+
+// The lane pair loop handles 32-byte packs in baseline builds (the AVX2 loop chosen at run time): GCC's -Wpsabi
+// notes how such packs would be passed without AVX; they never cross a call (all lane code is always inlined).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace gelmech::dem {
 
 /// Run settings. Units: reduced (D, m, k_n) or any consistent system.
@@ -44,6 +62,8 @@ struct settings {
   std::size_t parallel_threshold = 4096;  ///< fewer particles than this run serially (fork/join would dominate)
   bool contact_lanes = true;  ///< evaluate lane_width contacts per law call when the law has a lane form (bitwise
                               ///< the same results; false: one contact per call, e.g. to measure the difference)
+  bool lane_dispatch = true;  ///< in baseline x86-64 builds, use 32-byte lanes (AVX2) on CPUs that have them
+                              ///< (bitwise the same results; see system::lanes_in_use())
 };
 
 /// Extra-force hook that does nothing (the default of step()).
@@ -75,9 +95,12 @@ class system {
 #endif
   /// Whether the kernel uses the law's lane form (every piece has one; not in LAMMPS' two-sided mode).
   static constexpr bool uses_lanes = Law::lanes_supported && !two_sided && lane_width > 1;
+  /// The lane width of the AVX2 pair loop chosen at run time (GELMECH_LANE_DISPATCH), else lane_width.
+  static constexpr int dispatch_lane_width = GELMECH_LANE_DISPATCH ? static_cast<int>(32 / sizeof(Real)) : lane_width;
 #else
   static constexpr int lane_width = 1;
   static constexpr bool uses_lanes = false;
+  static constexpr int dispatch_lane_width = 1;
 #endif
 
   system(particles<Real> ps, const box<Real>& b, const typename Law::params& law_params, const settings<Real>& s,
@@ -94,6 +117,9 @@ class system {
     if (set_.threads < 0) throw_invalid_argument(where, "threads", set_.threads, "must be >= 0");
     nt_ = set_.threads > 0 ? set_.threads : detail::max_threads();
     par_ = p_.size() >= set_.parallel_threshold && nt_ > 1;
+#if GELMECH_LANE_DISPATCH
+    if constexpr (uses_lanes) avx2_lanes_ = set_.lane_dispatch && __builtin_cpu_supports("avx2");
+#endif
     precompute_integration_factors();
     x0_ = p_.x;
     step0_.assign(p_.size(), 0);
@@ -144,6 +170,12 @@ class system {
   Real time() const noexcept { return Real(step_) * set_.dt; }
   const neighbor_list<Real>& neighbors() const noexcept { return nl_; }
   std::size_t rebuilds() const noexcept { return nl_.builds; }
+  /// Contacts per law call in the pair loop of step(): 1 (scalar), lane_width, or dispatch_lane_width when the
+  /// AVX2 loop was chosen at run time. The trajectory does not depend on it.
+  int lanes_in_use() const noexcept {
+    if (!uses_lanes || !set_.contact_lanes) return 1;
+    return avx2_lanes_ ? dispatch_lane_width : lane_width;
+  }
 
   /// Index of the particle with user id `pid` (arrays are reordered by spatial sorting). Throws if absent.
   std::size_t index_of(std::int64_t pid) const {
@@ -351,10 +383,12 @@ class system {
   static constexpr std::size_t lane_block_rows = 64;
   struct lane_scratch {
     std::vector<std::uint32_t> entry, row;  // the block's contacts: entry and row, in entry order
+    std::vector<Real> dx, dy, dz;           // and their separation vectors (the listing pass's, reused by the law)
     std::array<Real, history_size + 1> dummy{};
     std::size_t cap = 0;
   };
   std::vector<lane_scratch> lane_scratch_;
+  bool avx2_lanes_ = false;  // the AVX2 pair loop was chosen (GELMECH_LANE_DISPATCH)
   std::vector<Real> old_history_j_;
   std::unordered_map<std::int64_t, std::size_t> index_;
   std::array<std::array<Real, 3>, 27> shift_table_{};
@@ -787,7 +821,7 @@ class system {
       const std::size_t i1 = std::min(n, i0 + lane_block_rows);
       most = std::max<std::size_t>(most, nl_.offsets[i1] - nl_.offsets[i0]);
     }
-    const std::size_t w = static_cast<std::size_t>(lane_width);
+    const std::size_t w = static_cast<std::size_t>(std::max(lane_width, dispatch_lane_width));
     const std::size_t cap = (most + w - 1) / w * w;
     lane_scratch_.resize(static_cast<std::size_t>(std::max(nt_, 1)));
     for (auto& sc : lane_scratch_) {
@@ -795,18 +829,42 @@ class system {
       sc.cap = cap;
       sc.entry.assign(cap, 0);
       sc.row.assign(cap, 0);
+      sc.dx.assign(cap, 0);
+      sc.dy.assign(cap, 0);
+      sc.dz.assign(cap, 0);
     }
   }
 
 #if GELMECH_HAS_LANES
   // The contact rows with the law's lane form, one block of lane_block_rows rows at a time: (A) the entries in
   // contact are listed in entry order (the overlap test is the scalar geometry's; an opened contact is reset as
-  // in the scalar path); (B) lane_width of them at a time, their geometry (gathered from the particle arrays) and
-  // the law are evaluated lane-wise, the last group padded with copies of the last contact that write to a
-  // scratch history; each contact's force is added to its row in list order, i.e. in the scalar path's order.
-  // Bitwise the scalar path's result.
+  // in the scalar path) with their separation vectors; (B) W of them at a time, their geometry and the law are
+  // evaluated lane-wise (the rest of the pair state gathered from the particle arrays), the last group padded
+  // with copies of the last contact that write to a scratch history; each contact's force is added to its row in
+  // list order, i.e. in the scalar path's order. Bitwise the scalar path's result, for any W.
   void contact_rows_lanes() {
-    constexpr int W = lane_width;
+#if GELMECH_LANE_DISPATCH
+    if (avx2_lanes_) {
+      contact_rows_lanes_avx2();
+      return;
+    }
+#endif
+    GELMECH_OMP(omp parallel num_threads(nt_) if (par_))
+    lane_blocks<lane_width>();
+  }
+#if GELMECH_LANE_DISPATCH
+  // The same with 32-byte packs, compiled for AVX2 (no FMA: the same roundings) and chosen at run time on CPUs
+  // that have it, so a portable build gets the wider lanes. The parallel region is opened here: its body is
+  // outlined into a function that carries this target.
+  __attribute__((target("avx2"))) void contact_rows_lanes_avx2() {
+    GELMECH_OMP(omp parallel num_threads(nt_) if (par_))
+    lane_blocks<dispatch_lane_width>();
+  }
+#endif
+  // One thread's share of the blocks (called inside the parallel region; always inlined, so it is compiled for
+  // the caller's target).
+  template <int W>
+  GELMECH_ALWAYS_INLINE void lane_blocks() {
     using P = contact::lanes::pack<Real, W>;
     const std::size_t n = p_.size();
     const view q = make_view();
@@ -822,13 +880,18 @@ class system {
     const std::uint8_t* const shift = nl_.shift.data();
     const std::uint32_t* const t_pos = nl_.t_pos.data();
     const auto nblocks = static_cast<std::ptrdiff_t>((n + lane_block_rows - 1) / lane_block_rows);
-    GELMECH_OMP(omp parallel num_threads(nt_) if (par_))
     {
       lane_scratch& sc = lane_scratch_[static_cast<std::size_t>(detail::thread_id())];
       std::uint32_t* const ent = sc.entry.data();
       std::uint32_t* const row = sc.row.data();
-      GELMECH_OMP(omp for schedule(static))
-      for (std::ptrdiff_t bb = 0; bb < nblocks; ++bb) {
+      Real* const sdx = sc.dx.data();
+      Real* const sdy = sc.dy.data();
+      Real* const sdz = sc.dz.data();
+      // this thread's contiguous share of the blocks (partitioned by hand: an `omp for` here would be lowered in
+      // this function, outside the caller's target)
+      const std::ptrdiff_t nth = detail::num_threads(), tid = detail::thread_id();
+      const std::ptrdiff_t b_begin = nblocks * tid / nth, b_end = nblocks * (tid + 1) / nth;
+      for (std::ptrdiff_t bb = b_begin; bb < b_end; ++bb) {
         const std::size_t i0 = static_cast<std::size_t>(bb) * lane_block_rows;
         const std::size_t i1 = std::min(n, i0 + lane_block_rows);
         std::size_t k = 0;
@@ -846,6 +909,9 @@ class system {
             if (rsq < radsum * radsum) {
               ent[k] = e;
               row[k] = static_cast<std::uint32_t>(i);
+              sdx[k] = dx;
+              sdy[k] = dy;
+              sdz[k] = dz;
               ++k;
             } else if (active[e]) {
               open_contact<true>(e);
@@ -853,20 +919,22 @@ class system {
           }
           for (int d = 0; d < 3; ++d) F[3 * i + d] = T[3 * i + d] = 0;
         }
+        for (std::size_t c = k; c % W != 0; ++c) {  // the last group's padding lanes repeat its last contact
+          sdx[c] = sdx[k - 1];
+          sdy[c] = sdy[k - 1];
+          sdz[c] = sdz[k - 1];
+        }
         for (std::size_t kk = 0; kk < k; kk += W) {
           contact::lane_state<Real, W> s{};  // (filled lane by lane; the zeros are dead stores)
-          P dx{}, dy{}, dz{}, radsum{};
+          P dx, dy, dz, radsum{};
+          std::memcpy(&dx, sdx + kk, sizeof(P));
+          std::memcpy(&dy, sdy + kk, sizeof(P));
+          std::memcpy(&dz, sdz + kk, sizeof(P));
           Real* hp[W];
           for (int l = 0; l < W; ++l) {
             const bool real_lane = kk + l < k;
             const std::size_t c = real_lane ? kk + l : k - 1;
             const std::size_t i = row[c], e = ent[c], j = partner[e];
-            const Real* xi = q.x + 3 * i;
-            const Real* xj = q.x + 3 * j;
-            const auto& sh = shift_table_[shift[e]];
-            dx[l] = xi[0] - (xj[0] + sh[0]);
-            dy[l] = xi[1] - (xj[1] + sh[1]);
-            dz[l] = xi[2] - (xj[2] + sh[2]);
             radsum[l] = q.rad[i] + q.rad[j];
             s.radius_i[l] = q.rad[i];
             s.radius_j[l] = q.rad[j];
@@ -932,3 +1000,7 @@ class system {
 };
 
 }  // namespace gelmech::dem
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

@@ -19,7 +19,7 @@ struct none {
 #if GELMECH_HAS_LANES
   static constexpr bool lanes_supported = true;
   template <int W>
-  static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lane_out<Real, W>&) noexcept {}
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lane_out<Real, W>&) noexcept {}
 #endif
 };
 

@@ -21,9 +21,9 @@ struct none {
 #if GELMECH_HAS_LANES
   static constexpr bool lanes_supported = true;
   template <int W>
-  static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lane_out<Real, W>&) noexcept {}
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lane_out<Real, W>&) noexcept {}
   template <int W>
-  static lanes::pack<Real, W> tangential_lanes(const coeffs&, const lane_state<Real, W>&) noexcept {
+  GELMECH_ALWAYS_INLINE static lanes::pack<Real, W> tangential_lanes(const coeffs&, const lane_state<Real, W>&) noexcept {
     return lanes::pack<Real, W>{};
   }
 #endif

@@ -39,13 +39,23 @@ struct viscous {
 #if GELMECH_HAS_LANES
   static constexpr bool lanes_supported = true;
   template <int W>
-  static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lane_out<Real, W>& out) noexcept {
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lane_out<Real, W>& out) noexcept {
     out.fn_damping = -c.gamma_n * s.m_eff * lanes::dot(s.v_rel, s.n);
   }
+// (returns a pack: GCC's -Wpsabi notes how a 32-byte pack would be returned without AVX; always inlined, it is
+// never returned across a call)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
   template <int W>
-  static lanes::pack<Real, W> tangential_lanes(const coeffs& c, const lane_state<Real, W>& s) noexcept {
+  GELMECH_ALWAYS_INLINE static lanes::pack<Real, W> tangential_lanes(const coeffs& c,
+                                                                      const lane_state<Real, W>& s) noexcept {
     return c.gamma_t * s.m_eff;
   }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 };
 

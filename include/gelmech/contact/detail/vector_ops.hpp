@@ -4,23 +4,7 @@
 #include <cmath>
 
 #include "gelmech/contact/types.hpp"
-
-#if defined(__has_cpp_attribute)
-#if __has_cpp_attribute(no_unique_address)
-#define GELMECH_NO_UNIQUE_ADDRESS [[no_unique_address]]
-#endif
-#endif
-#ifndef GELMECH_NO_UNIQUE_ADDRESS
-#define GELMECH_NO_UNIQUE_ADDRESS
-#endif
-
-// Inlines a contact-law piece into the kernel's pair loop: GCC otherwise keeps the tangential piece (and with
-// it the composed law) as calls and passes the pair state and the force through memory.
-#if defined(__GNUC__) || defined(__clang__)
-#define GELMECH_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define GELMECH_ALWAYS_INLINE inline
-#endif
+#include "gelmech/core/attributes.hpp"
 
 namespace gelmech::contact::detail {
 

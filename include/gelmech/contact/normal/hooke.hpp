@@ -31,7 +31,7 @@ struct hooke {
 #if GELMECH_HAS_LANES
   static constexpr bool lanes_supported = true;
   template <int W>
-  static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lane_out<Real, W>& out) noexcept {
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs& c, const lane_state<Real, W>& s, lane_out<Real, W>& out) noexcept {
     out.fn_elastic = c.k_n * s.delta;
   }
 #endif

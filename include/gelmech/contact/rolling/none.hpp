@@ -20,7 +20,7 @@ struct none {
 #if GELMECH_HAS_LANES
   static constexpr bool lanes_supported = true;
   template <int W>
-  static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lanes::pack<Real, W>, Real* const*,
+  GELMECH_ALWAYS_INLINE static void apply_lanes(const coeffs&, const lane_state<Real, W>&, lanes::pack<Real, W>, Real* const*,
                           std::size_t, lane_out<Real, W>&) noexcept {}
 #endif
 };
