@@ -756,6 +756,15 @@ class system {
     if constexpr (Thermostat::present && Update) thermo_.begin_step(set_.dt, step_);
     const std::uint32_t* const t_offsets = nl_.t_offsets.data();
     const motion* const mode = p_.mode.data();
+    // raw pointers for the per-particle updates (members would be reloaded through `this` in the loop)
+    Real* const V = p_.v.data();
+    Real* const Wv = p_.omega.data();
+    const Real* const dtfm_p = dtfm_.data();
+    const Real* const dtirot_p = dtirot_.data();
+    const std::int64_t* const ids = p_.id.data();
+    const Real* const inertia = inertia_.data();
+    const Real* const sqrt_mass = sqrt_mass_.data();
+    const Real* const sqrt_inertia = sqrt_inertia_.data();
     GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
@@ -775,11 +784,13 @@ class system {
       if (mode[i] == motion::free) {
         if (has_gravity)
           for (int d = 0; d < 3; ++d) f[d] += q.mass[i] * g[d];
-        if constexpr (fuse_thermostat) apply_thermostat(i);
+        if constexpr (fuse_thermostat)
+          thermo_.apply(static_cast<std::uint64_t>(ids[i]), q.mass[i], inertia[i], sqrt_mass[i], sqrt_inertia[i],
+                        V + 3 * i, Wv + 3 * i, f, t);
         if constexpr (FinalKick) {
-          Real* v = p_.v.data() + 3 * i;
-          Real* w = p_.omega.data() + 3 * i;
-          const Real dtfm = dtfm_[i], dtirot = dtirot_[i];
+          Real* v = V + 3 * i;
+          Real* w = Wv + 3 * i;
+          const Real dtfm = dtfm_p[i], dtirot = dtirot_p[i];
           for (int d = 0; d < 3; ++d) {
             v[d] += dtfm * f[d];
             w[d] += dtirot * t[d];
