@@ -777,25 +777,27 @@ class system {
         const Real* jb = jbuf + 6 * std::size_t(k);
         for (int d = 0; d < 6; ++d) acc[d] += jb[d];
       }
-      for (int d = 0; d < 3; ++d) {
-        f[d] = acc[d];
-        t[d] = acc[3 + d];
-      }
+      // Gravity, the thermostat and the final kick also work on the registers, and f and t are stored once:
+      // reading them back right after storing them element by element stalled on store forwarding.
       if (mode[i] == motion::free) {
         if (has_gravity)
-          for (int d = 0; d < 3; ++d) f[d] += q.mass[i] * g[d];
+          for (int d = 0; d < 3; ++d) acc[d] += q.mass[i] * g[d];
         if constexpr (fuse_thermostat)
           thermo_.apply(static_cast<std::uint64_t>(ids[i]), q.mass[i], inertia[i], sqrt_mass[i], sqrt_inertia[i],
-                        V + 3 * i, Wv + 3 * i, f, t);
+                        V + 3 * i, Wv + 3 * i, acc, acc + 3);
         if constexpr (FinalKick) {
           Real* v = V + 3 * i;
           Real* w = Wv + 3 * i;
           const Real dtfm = dtfm_p[i], dtirot = dtirot_p[i];
           for (int d = 0; d < 3; ++d) {
-            v[d] += dtfm * f[d];
-            w[d] += dtirot * t[d];
+            v[d] += dtfm * acc[d];
+            w[d] += dtirot * acc[3 + d];
           }
         }
+      }
+      for (int d = 0; d < 3; ++d) {
+        f[d] = acc[d];
+        t[d] = acc[3 + d];
       }
     }
     extra(*this);
