@@ -1,5 +1,6 @@
 // Microbenchmarks of the DEM kernels (Google Benchmark), BM_dem_<kernel>/<N>:
-//   law_seed_lanes<W>/<pairs>  the seed law's lane form on the same contacts, W per call (4 only in AVX builds);
+//   law_seed_lanes<W>/<pairs>  the seed law's lane form on the same contacts, W per call (4 in AVX builds; in
+//                              baseline x86-64 builds lanes4_avx2, the kernel's run-time AVX2 copy);
 //   law_<pieces>/<pairs>    contact::law::apply on prepared pair states, one piece combination at a time, with a
 //                           hand-written loop beside the laws whose pieces it reproduces: equal times = the
 //                           absent (`none`) pieces and the composition cost nothing;
@@ -124,10 +125,46 @@ void BM_law(benchmark::State& st) {
 }
 
 #if GELMECH_HAS_LANES
-/// The same contacts through the law's lane form, W per call (what the DEM kernel's pair loop does).
+/// One pass of the law's lane form over the prepared groups (always inlined: compiled for its caller's target).
 template <class Law, int W>
+GELMECH_ALWAYS_INLINE void law_lane_pass(const typename Law::coeffs& coeffs, const c::lane_state<R, W>* groups,
+                                         std::size_t ngroups, R* hist, c::lanes::pack<R, W>& f,
+                                         c::lanes::pack<R, W>& t) {
+  for (std::size_t b = 0; b < ngroups; ++b) {
+    R* hp[W];
+    for (int l = 0; l < W; ++l) hp[l] = hist + (b * W + std::size_t(l)) * Law::history_size;
+    c::lane_out<R, W> out;
+    Law::template apply_lanes<W>(coeffs, groups[b], hp, out);
+    f += out.force.x + out.force.y + out.force.z;
+    t += out.torque_i.x + out.torque_i.y + out.torque_i.z;
+  }
+}
+template <class Law, int W>
+void law_lane_pass_default(const typename Law::coeffs& coeffs, const c::lane_state<R, W>* groups, std::size_t ngroups,
+                           R* hist, c::lanes::pack<R, W>& f, c::lanes::pack<R, W>& t) {
+  law_lane_pass<Law, W>(coeffs, groups, ngroups, hist, f, t);
+}
+#if GELMECH_LANE_DISPATCH
+/// The same compiled for AVX2 (no FMA), as the DEM kernel's run-time AVX2 pair loop.
+template <class Law, int W>
+__attribute__((target("avx2"))) void law_lane_pass_avx2(const typename Law::coeffs& coeffs,
+                                                        const c::lane_state<R, W>* groups, std::size_t ngroups,
+                                                        R* hist, c::lanes::pack<R, W>& f, c::lanes::pack<R, W>& t) {
+  law_lane_pass<Law, W>(coeffs, groups, ngroups, hist, f, t);
+}
+#endif
+
+/// The same contacts through the law's lane form, W per call (what the DEM kernel's pair loop does); Avx2: the
+/// AVX2 copy of a baseline build (skipped on a CPU without AVX2).
+template <class Law, int W, bool Avx2 = false>
 void BM_law_lanes(benchmark::State& st) {
   using P = c::lanes::pack<R, W>;
+#if GELMECH_LANE_DISPATCH
+  if (Avx2 && !__builtin_cpu_supports("avx2")) {
+    st.SkipWithError("this CPU has no AVX2");
+    return;
+  }
+#endif
   const auto m = static_cast<std::size_t>(st.range(0)) / W * W;
   const auto coeffs = Law::mix(params_of<Law>());
   const pair_set p = make_pairs(m, Law::history_size);
@@ -139,14 +176,12 @@ void BM_law_lanes(benchmark::State& st) {
     std::memcpy(hist.data(), p.history0.data(), hist.size() * sizeof(R));
     st.ResumeTiming();
     P f{}, t{};
-    for (std::size_t b = 0; b < m / W; ++b) {
-      R* hp[W];
-      for (int l = 0; l < W; ++l) hp[l] = hist.data() + (b * W + std::size_t(l)) * Law::history_size;
-      c::lane_out<R, W> out;
-      Law::template apply_lanes<W>(coeffs, groups[b], hp, out);
-      f += out.force.x + out.force.y + out.force.z;
-      t += out.torque_i.x + out.torque_i.y + out.torque_i.z;
-    }
+#if GELMECH_LANE_DISPATCH
+    if constexpr (Avx2)
+      law_lane_pass_avx2<Law, W>(coeffs, groups.data(), m / W, hist.data(), f, t);
+    else
+#endif
+      law_lane_pass_default<Law, W>(coeffs, groups.data(), m / W, hist.data(), f, t);
     benchmark::DoNotOptimize(f);
     benchmark::DoNotOptimize(t);
     benchmark::ClobberMemory();
@@ -306,6 +341,8 @@ GELMECH_LAW_BENCH("lammps", lammps);
 BENCHMARK_TEMPLATE(BM_law_lanes, seed, 2)->Name("BM_dem_law_seed_lanes2")->Arg(4096)->Arg(65536)->Unit(benchmark::kMicrosecond);
 #if defined(__AVX__)
 BENCHMARK_TEMPLATE(BM_law_lanes, seed, 4)->Name("BM_dem_law_seed_lanes4")->Arg(4096)->Arg(65536)->Unit(benchmark::kMicrosecond);
+#elif GELMECH_LANE_DISPATCH
+BENCHMARK_TEMPLATE(BM_law_lanes, seed, 4, true)->Name("BM_dem_law_seed_lanes4_avx2")->Arg(4096)->Arg(65536)->Unit(benchmark::kMicrosecond);
 #endif
 #endif
 BENCHMARK(BM_neighbor_build)->Name("BM_dem_neighbor_build")->Arg(4096)->Arg(20480)->Unit(benchmark::kMillisecond);
