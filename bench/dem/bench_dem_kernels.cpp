@@ -125,22 +125,29 @@ void BM_law(benchmark::State& st) {
 }
 
 #if GELMECH_HAS_LANES
+/// A group of W prepared contacts, aligned for the widest pack: in a baseline x86-64 build GCC gives 32-byte packs
+/// 16-byte alignment, while the AVX2 copy loads them with aligned 32-byte moves.
+template <int W>
+struct alignas(32) lane_group {
+  c::lane_state<R, W> s;
+};
+
 /// One pass of the law's lane form over the prepared groups (always inlined: compiled for its caller's target).
 template <class Law, int W>
-GELMECH_ALWAYS_INLINE void law_lane_pass(const typename Law::coeffs& coeffs, const c::lane_state<R, W>* groups,
+GELMECH_ALWAYS_INLINE void law_lane_pass(const typename Law::coeffs& coeffs, const lane_group<W>* groups,
                                          std::size_t ngroups, R* hist, c::lanes::pack<R, W>& f,
                                          c::lanes::pack<R, W>& t) {
   for (std::size_t b = 0; b < ngroups; ++b) {
     R* hp[W];
     for (int l = 0; l < W; ++l) hp[l] = hist + (b * W + std::size_t(l)) * Law::history_size;
     c::lane_out<R, W> out;
-    Law::template apply_lanes<W>(coeffs, groups[b], hp, out);
+    Law::template apply_lanes<W>(coeffs, groups[b].s, hp, out);
     f += out.force.x + out.force.y + out.force.z;
     t += out.torque_i.x + out.torque_i.y + out.torque_i.z;
   }
 }
 template <class Law, int W>
-void law_lane_pass_default(const typename Law::coeffs& coeffs, const c::lane_state<R, W>* groups, std::size_t ngroups,
+void law_lane_pass_default(const typename Law::coeffs& coeffs, const lane_group<W>* groups, std::size_t ngroups,
                            R* hist, c::lanes::pack<R, W>& f, c::lanes::pack<R, W>& t) {
   law_lane_pass<Law, W>(coeffs, groups, ngroups, hist, f, t);
 }
@@ -148,7 +155,7 @@ void law_lane_pass_default(const typename Law::coeffs& coeffs, const c::lane_sta
 /// The same compiled for AVX2 (no FMA), as the DEM kernel's run-time AVX2 pair loop.
 template <class Law, int W>
 __attribute__((target("avx2"))) void law_lane_pass_avx2(const typename Law::coeffs& coeffs,
-                                                        const c::lane_state<R, W>* groups, std::size_t ngroups,
+                                                        const lane_group<W>* groups, std::size_t ngroups,
                                                         R* hist, c::lanes::pack<R, W>& f, c::lanes::pack<R, W>& t) {
   law_lane_pass<Law, W>(coeffs, groups, ngroups, hist, f, t);
 }
@@ -168,8 +175,8 @@ void BM_law_lanes(benchmark::State& st) {
   const auto m = static_cast<std::size_t>(st.range(0)) / W * W;
   const auto coeffs = Law::mix(params_of<Law>());
   const pair_set p = make_pairs(m, Law::history_size);
-  std::vector<c::lane_state<R, W>> groups(m / W);
-  for (std::size_t b = 0; b < m / W; ++b) groups[b] = c::to_lanes<R, W>(p.states.data() + b * W);
+  std::vector<lane_group<W>> groups(m / W);  // (alignof 32: std::allocator uses aligned new)
+  for (std::size_t b = 0; b < m / W; ++b) groups[b].s = c::to_lanes<R, W>(p.states.data() + b * W);
   std::vector<R> hist = p.history0;
   for (auto _ : st) {
     st.PauseTiming();

@@ -868,7 +868,9 @@ class system {
 #if GELMECH_LANE_DISPATCH
   // The same with 32-byte packs, compiled for AVX2 (no FMA: the same roundings) and chosen at run time on CPUs
   // that have it, so a portable build gets the wider lanes. The parallel region is opened here: its body is
-  // outlined into a function that carries this target.
+  // outlined into a function that carries this target. Caution: in a baseline build GCC gives 32-byte packs only
+  // 16-byte alignment, but AVX code moves them with aligned 32-byte loads and stores; so packs live only on this
+  // loop's own (realigned) stack, and memory shared with baseline code is read element-wise or by memcpy.
   __attribute__((target("avx2"))) void contact_rows_lanes_avx2() {
     GELMECH_OMP(omp parallel num_threads(nt_) if (par_))
     lane_blocks<dispatch_lane_width>();
