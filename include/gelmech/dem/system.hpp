@@ -902,8 +902,8 @@ class system {
       Real* const sdx = sc.dx.data();
       Real* const sdy = sc.dy.data();
       Real* const sdz = sc.dz.data();
-      // this thread's contiguous share of the blocks (partitioned by hand: an `omp for` here would be lowered in
-      // this function, outside the caller's target)
+      // this thread's contiguous share of the blocks, as schedule(static) would split them (by hand: this
+      // function is inlined into the callers' parallel regions and has no OpenMP construct of its own)
       const std::ptrdiff_t nth = detail::num_threads(), tid = detail::thread_id();
       const std::ptrdiff_t b_begin = nblocks * tid / nth, b_end = nblocks * (tid + 1) / nth;
       for (std::ptrdiff_t bb = b_begin; bb < b_end; ++bb) {
