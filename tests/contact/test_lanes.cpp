@@ -182,10 +182,31 @@ TEST_CASE("contact::lanes: the other lane-capable laws (LIGGGHTS' rolling lever,
   check_lanes<sliding_only, 4>(ps, 1000);
 }
 
-TEST_CASE("contact::lanes: the engines' conventions have no lane form (the kernel keeps their scalar path)") {
-  static_assert(!liggghts_law<double>::lanes_supported);
-  static_assert(!lammps_law<double>::lanes_supported);
-  CHECK(!liggghts_law<double>::lanes_supported);
+// A user convention: the seed's model with the engines' cap, |F_n^e + F_n^d| (with viscous damping the cap then
+// differs from k_n delta on every moving contact: the law's per-lane |.| branch of the lane form).
+struct seed_with_engine_cap : seed_convention {
+  static constexpr cap_normal_force cap = cap_normal_force::elastic_damping_abs;
+  static constexpr const char* name = "seed-with-engine-cap";
+};
+
+TEST_CASE("contact::lanes: a user convention with the |F_n^e + F_n^d| cap (the lane form's per-lane |.|)") {
+  using capped = law<normal::hooke<double>, cohesion::constant<double>, damping::viscous<double>,
+                     tangential::cundall_strack<double, seed_with_engine_cap>,
+                     rolling::epsd2<double, seed_with_engine_cap>>;
+  static_assert(capped::lanes_supported);
+  capped::params pc;
+  pc.normal.k_n = 1;
+  pc.cohesion.F0 = 0.025;
+  pc.damping = {2.0, 0.3};  // strong damping: F_n^e + F_n^d changes sign on fast approaches, so |.| matters
+  pc.tangential = {0.7, 0.3};
+  pc.rolling.mu_r = 0.2;
+  check_lanes<capped, 2>(pc, 1000);
+  check_lanes<capped, 4>(pc, 1000);
 }
+
+// Compile-time only (a failure stops the build): the engines' conventions keep the scalar path; the DEM tests
+// check at run time that their systems evaluate one contact per call (dem::system::lanes_in_use()).
+static_assert(!liggghts_law<double>::lanes_supported, "LIGGGHTS' convention has no lane form");
+static_assert(!lammps_law<double>::lanes_supported, "LAMMPS' convention has no lane form");
 
 #endif  // GELMECH_HAS_LANES

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -70,6 +71,12 @@ TEST_CASE_TEMPLATE("dem::invariants: momentum and angular momentum are conserved
   st.dt = 0.02;
   st.skin = 0.2;
   dem::system<L> sys(cluster(3, 0.2), gelmech_test::open_box<double>(), lp, st);
+  // the seed law runs the lane pair loop where the compiler has lanes; the engines' conventions one contact per
+  // call (they have no lane form)
+  if (std::is_same_v<L, contact::seed_law<double>>)
+    CHECK(sys.lanes_in_use() >= (GELMECH_HAS_LANES ? 2 : 1));
+  else
+    CHECK(sys.lanes_in_use() == 1);
   const auto m0 = momenta(sys);
   long contacts = 0;  // contacts summed over samples: the test must exercise the contact forces
   for (int k = 0; k < 20; ++k) {
