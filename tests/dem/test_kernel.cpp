@@ -279,7 +279,12 @@ TEST_CASE("dem::system: the pair loop's lane form gives bitwise the one-contact-
   SUBCASE("the lanes chosen at run time (AVX2 on a CPU that has it, in a baseline x86-64 build)") {
     const auto lanes = run(true, 1, true);
     MESSAGE("lanes in use: " << lanes->lanes_in_use());
-    CHECK((lanes->lanes_in_use() == S::lane_width || lanes->lanes_in_use() == S::dispatch_lane_width));
+#if GELMECH_LANE_DISPATCH
+    // a baseline x86-64 build: the AVX2 loop exactly when the CPU has AVX2
+    CHECK(lanes->lanes_in_use() == (__builtin_cpu_supports("avx2") ? S::dispatch_lane_width : S::lane_width));
+#else
+    CHECK(lanes->lanes_in_use() == S::lane_width);
+#endif
     check_same(*lanes);
   }
 #if defined(_OPENMP)

@@ -1,4 +1,5 @@
-// W contacts at once: the lane form of a contact law (experiment).
+// W contacts at once: the lane form of a contact law (docs/contact.md, "The lane form"), used by the DEM
+// kernel's pair loop.
 #pragma once
 
 #include <cmath>

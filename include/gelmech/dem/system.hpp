@@ -895,109 +895,107 @@ class system {
     const std::uint8_t* const shift = nl_.shift.data();
     const std::uint32_t* const t_pos = nl_.t_pos.data();
     const auto nblocks = static_cast<std::ptrdiff_t>((n + lane_block_rows - 1) / lane_block_rows);
-    {
-      lane_scratch& sc = lane_scratch_[static_cast<std::size_t>(detail::thread_id())];
-      std::uint32_t* const ent = sc.entry.data();
-      std::uint32_t* const row = sc.row.data();
-      Real* const sdx = sc.dx.data();
-      Real* const sdy = sc.dy.data();
-      Real* const sdz = sc.dz.data();
-      // this thread's contiguous share of the blocks, as schedule(static) would split them (by hand: this
-      // function is inlined into the callers' parallel regions and has no OpenMP construct of its own)
-      const std::ptrdiff_t nth = detail::num_threads(), tid = detail::thread_id();
-      const std::ptrdiff_t b_begin = nblocks * tid / nth, b_end = nblocks * (tid + 1) / nth;
-      for (std::ptrdiff_t bb = b_begin; bb < b_end; ++bb) {
-        const std::size_t i0 = static_cast<std::size_t>(bb) * lane_block_rows;
-        const std::size_t i1 = std::min(n, i0 + lane_block_rows);
-        std::size_t k = 0;
-        for (std::size_t i = i0; i < i1; ++i) {
-          const Real* xi = q.x + 3 * i;
-          for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
-            const std::size_t j = partner[e];
-            const Real* xj = q.x + 3 * j;
-            const auto& sh = shift_table_[shift[e]];
-            const Real dx = xi[0] - (xj[0] + sh[0]);
-            const Real dy = xi[1] - (xj[1] + sh[1]);
-            const Real dz = xi[2] - (xj[2] + sh[2]);
-            const Real rsq = dx * dx + dy * dy + dz * dz;
-            const Real radsum = q.rad[i] + q.rad[j];
-            if (rsq < radsum * radsum) {
-              ent[k] = e;
-              row[k] = static_cast<std::uint32_t>(i);
-              sdx[k] = dx;
-              sdy[k] = dy;
-              sdz[k] = dz;
-              ++k;
-            } else if (active[e]) {
-              open_contact<true>(e);
-            }
+    lane_scratch& sc = lane_scratch_[static_cast<std::size_t>(detail::thread_id())];
+    std::uint32_t* const ent = sc.entry.data();
+    std::uint32_t* const row = sc.row.data();
+    Real* const sdx = sc.dx.data();
+    Real* const sdy = sc.dy.data();
+    Real* const sdz = sc.dz.data();
+    // this thread's contiguous share of the blocks, as schedule(static) would split them (by hand: this
+    // function is inlined into the callers' parallel regions and has no OpenMP construct of its own)
+    const std::ptrdiff_t nth = detail::num_threads(), tid = detail::thread_id();
+    const std::ptrdiff_t b_begin = nblocks * tid / nth, b_end = nblocks * (tid + 1) / nth;
+    for (std::ptrdiff_t bb = b_begin; bb < b_end; ++bb) {
+      const std::size_t i0 = static_cast<std::size_t>(bb) * lane_block_rows;
+      const std::size_t i1 = std::min(n, i0 + lane_block_rows);
+      std::size_t k = 0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        const Real* xi = q.x + 3 * i;
+        for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
+          const std::size_t j = partner[e];
+          const Real* xj = q.x + 3 * j;
+          const auto& sh = shift_table_[shift[e]];
+          const Real dx = xi[0] - (xj[0] + sh[0]);
+          const Real dy = xi[1] - (xj[1] + sh[1]);
+          const Real dz = xi[2] - (xj[2] + sh[2]);
+          const Real rsq = dx * dx + dy * dy + dz * dz;
+          const Real radsum = q.rad[i] + q.rad[j];
+          if (rsq < radsum * radsum) {
+            ent[k] = e;
+            row[k] = static_cast<std::uint32_t>(i);
+            sdx[k] = dx;
+            sdy[k] = dy;
+            sdz[k] = dz;
+            ++k;
+          } else if (active[e]) {
+            open_contact<true>(e);
           }
-          for (int d = 0; d < 3; ++d) F[3 * i + d] = T[3 * i + d] = 0;
         }
-        for (std::size_t c = k; c % W != 0; ++c) {  // the last group's padding lanes repeat its last contact
-          sdx[c] = sdx[k - 1];
-          sdy[c] = sdy[k - 1];
-          sdz[c] = sdz[k - 1];
+        for (int d = 0; d < 3; ++d) F[3 * i + d] = T[3 * i + d] = 0;
+      }
+      for (std::size_t c = k; c % W != 0; ++c) {  // the last group's padding lanes repeat its last contact
+        sdx[c] = sdx[k - 1];
+        sdy[c] = sdy[k - 1];
+        sdz[c] = sdz[k - 1];
+      }
+      for (std::size_t kk = 0; kk < k; kk += W) {
+        contact::lane_state<Real, W> s{};  // (filled lane by lane; the zeros are dead stores)
+        P dx, dy, dz, radsum{};
+        std::memcpy(&dx, sdx + kk, sizeof(P));
+        std::memcpy(&dy, sdy + kk, sizeof(P));
+        std::memcpy(&dz, sdz + kk, sizeof(P));
+        Real* hp[W];
+        for (int l = 0; l < W; ++l) {
+          const bool real_lane = kk + l < k;
+          const std::size_t c = real_lane ? kk + l : k - 1;
+          const std::size_t i = row[c], e = ent[c], j = partner[e];
+          radsum[l] = q.rad[i] + q.rad[j];
+          s.radius_i[l] = q.rad[i];
+          s.radius_j[l] = q.rad[j];
+          s.m_eff[l] = meff[e];
+          s.r_eff[l] = reff[e];
+          const Real* vi = q.v + 3 * i;
+          const Real* vj = q.v + 3 * j;
+          s.v_rel.x[l] = vi[0] - vj[0];
+          s.v_rel.y[l] = vi[1] - vj[1];
+          s.v_rel.z[l] = vi[2] - vj[2];
+          s.omega_i.x[l] = q.w[3 * i];
+          s.omega_i.y[l] = q.w[3 * i + 1];
+          s.omega_i.z[l] = q.w[3 * i + 2];
+          s.omega_j.x[l] = q.w[3 * j];
+          s.omega_j.y[l] = q.w[3 * j + 1];
+          s.omega_j.z[l] = q.w[3 * j + 2];
+          hp[l] = real_lane ? hist0 + e * history_size : sc.dummy.data();
         }
-        for (std::size_t kk = 0; kk < k; kk += W) {
-          contact::lane_state<Real, W> s{};  // (filled lane by lane; the zeros are dead stores)
-          P dx, dy, dz, radsum{};
-          std::memcpy(&dx, sdx + kk, sizeof(P));
-          std::memcpy(&dy, sdy + kk, sizeof(P));
-          std::memcpy(&dz, sdz + kk, sizeof(P));
-          Real* hp[W];
-          for (int l = 0; l < W; ++l) {
-            const bool real_lane = kk + l < k;
-            const std::size_t c = real_lane ? kk + l : k - 1;
-            const std::size_t i = row[c], e = ent[c], j = partner[e];
-            radsum[l] = q.rad[i] + q.rad[j];
-            s.radius_i[l] = q.rad[i];
-            s.radius_j[l] = q.rad[j];
-            s.m_eff[l] = meff[e];
-            s.r_eff[l] = reff[e];
-            const Real* vi = q.v + 3 * i;
-            const Real* vj = q.v + 3 * j;
-            s.v_rel.x[l] = vi[0] - vj[0];
-            s.v_rel.y[l] = vi[1] - vj[1];
-            s.v_rel.z[l] = vi[2] - vj[2];
-            s.omega_i.x[l] = q.w[3 * i];
-            s.omega_i.y[l] = q.w[3 * i + 1];
-            s.omega_i.z[l] = q.w[3 * i + 2];
-            s.omega_j.x[l] = q.w[3 * j];
-            s.omega_j.y[l] = q.w[3 * j + 1];
-            s.omega_j.z[l] = q.w[3 * j + 2];
-            hp[l] = real_lane ? hist0 + e * history_size : sc.dummy.data();
-          }
-          const P rsq = dx * dx + dy * dy + dz * dz;
-          const P r = contact::lanes::sqrt(rsq);
-          const P rinv = Real(1) / r;
-          s.n = {dx * rinv, dy * rinv, dz * rinv};
-          s.rsq = rsq;
-          s.r = r;
-          s.delta = radsum - r;
-          s.dt = set_.dt;
-          contact::lane_out<Real, W> o;
-          Law::template apply_lanes<W>(coeffs_, s, hp, o);
-          const std::size_t valid = std::min<std::size_t>(W, k - kk);
-          for (std::size_t l = 0; l < valid; ++l) {
-            const std::size_t i = row[kk + l], e = ent[kk + l];
-            Real* f = F + 3 * i;
-            Real* t = T + 3 * i;
-            f[0] += o.force.x[l];
-            f[1] += o.force.y[l];
-            f[2] += o.force.z[l];
-            t[0] += o.torque_i.x[l];
-            t[1] += o.torque_i.y[l];
-            t[2] += o.torque_i.z[l];
-            Real* jb = jbuf + 6 * std::size_t(t_pos[e]);
-            jb[0] = -o.force.x[l];
-            jb[1] = -o.force.y[l];
-            jb[2] = -o.force.z[l];
-            jb[3] = o.torque_j.x[l];
-            jb[4] = o.torque_j.y[l];
-            jb[5] = o.torque_j.z[l];
-            active[e] = 1;
-          }
+        const P rsq = dx * dx + dy * dy + dz * dz;
+        const P r = contact::lanes::sqrt(rsq);
+        const P rinv = Real(1) / r;
+        s.n = {dx * rinv, dy * rinv, dz * rinv};
+        s.rsq = rsq;
+        s.r = r;
+        s.delta = radsum - r;
+        s.dt = set_.dt;
+        contact::lane_out<Real, W> o;
+        Law::template apply_lanes<W>(coeffs_, s, hp, o);
+        const std::size_t valid = std::min<std::size_t>(W, k - kk);
+        for (std::size_t l = 0; l < valid; ++l) {
+          const std::size_t i = row[kk + l], e = ent[kk + l];
+          Real* f = F + 3 * i;
+          Real* t = T + 3 * i;
+          f[0] += o.force.x[l];
+          f[1] += o.force.y[l];
+          f[2] += o.force.z[l];
+          t[0] += o.torque_i.x[l];
+          t[1] += o.torque_i.y[l];
+          t[2] += o.torque_i.z[l];
+          Real* jb = jbuf + 6 * std::size_t(t_pos[e]);
+          jb[0] = -o.force.x[l];
+          jb[1] = -o.force.y[l];
+          jb[2] = -o.force.z[l];
+          jb[3] = o.torque_j.x[l];
+          jb[4] = o.torque_j.y[l];
+          jb[5] = o.torque_j.z[l];
+          active[e] = 1;
         }
       }
     }
