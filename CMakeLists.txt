@@ -74,12 +74,19 @@ target_compile_options(gelmech_dem INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi
 set_target_properties(gelmech_dem PROPERTIES EXPORT_NAME dem)
 list(APPEND GELMECH_EXPORTED_TARGETS gelmech_dem)
 
-# gelmech::protocol: the consolidation experiment (gelmech::dem + nlohmann_json for scene files and results).
+# gelmech::protocol: the consolidation experiment (gelmech::dem + nlohmann_json for scene files and results, +
+# xxHash, header-only, for the checksums of checkpoints and measurement files).
 find_package(nlohmann_json 3.2 QUIET)
-if(nlohmann_json_FOUND)
+find_path(GELMECH_XXHASH_INCLUDE_DIR xxhash.h)
+if(nlohmann_json_FOUND AND NOT GELMECH_XXHASH_INCLUDE_DIR)
+  message(STATUS "gelmech: xxhash.h not found: gelmech::protocol (the consolidation experiment) is not built "
+                 "(Debian: apt-get install libxxhash-dev)")
+endif()
+if(nlohmann_json_FOUND AND GELMECH_XXHASH_INCLUDE_DIR)
   add_library(gelmech_protocol INTERFACE)
   add_library(gelmech::protocol ALIAS gelmech_protocol)
   target_link_libraries(gelmech_protocol INTERFACE gelmech_dem nlohmann_json::nlohmann_json)
+  target_include_directories(gelmech_protocol SYSTEM INTERFACE $<BUILD_INTERFACE:${GELMECH_XXHASH_INCLUDE_DIR}>)
   set_target_properties(gelmech_protocol PROPERTIES EXPORT_NAME protocol)
   list(APPEND GELMECH_EXPORTED_TARGETS gelmech_protocol)
 else()

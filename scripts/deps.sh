@@ -2,7 +2,7 @@
 # Installs gelmech's Debian 12 build and test dependencies that are missing (sourced by run.sh and test.sh).
 # GELMECH_EXTRA_PACKAGES adds more (CI uses it for the reference engines liggghts and lammps).
 gelmech_packages="g++ cmake make pkg-config python3 libeigen3-dev libgsl-dev libboost-dev libboost-math-dev doctest-dev
-  libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev python3-matplotlib python3-vtk9
+  libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev libxxhash-dev python3-matplotlib python3-vtk9
   ${GELMECH_EXTRA_PACKAGES:-}"
 # python3-matplotlib: the figures of gelmech-consolidate (scripts/plot_results.py).
 # python3-vtk9: VTK's reader checks the .vtp/.pvd output (tests/output). python3-paraview ships the same vtk module

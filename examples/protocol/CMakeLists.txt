@@ -20,3 +20,6 @@ set_tests_properties(examples/consolidate_bad_parameter PROPERTIES PASS_REGULAR_
 add_test(NAME examples/consolidate_resume
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/resume)
 set_tests_properties(examples/consolidate_resume PROPERTIES PASS_REGULAR_EXPRESSION "identical" TIMEOUT 600)
+add_test(NAME examples/consolidate_safety
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/safety_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/safety)
+set_tests_properties(examples/consolidate_safety PROPERTIES PASS_REGULAR_EXPRESSION "all safety checks passed" TIMEOUT 600)

@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -21,10 +23,12 @@
 #include <unistd.h>
 #endif
 
+#include <gelmech/io/owned_directory.hpp>
 #include <gelmech/protocol/evaluate.hpp>
 #include <gelmech/protocol/report.hpp>
 #include <gelmech/protocol/scene.hpp>
 
+#include "../common/program.hpp"
 #include "runners.hpp"
 
 #ifndef GELMECH_PLOT_SCRIPT
@@ -33,6 +37,7 @@
 
 namespace fs = std::filesystem;
 using namespace gelmech;
+using namespace gelmech_programs;
 
 namespace {
 
@@ -67,10 +72,13 @@ class progress_board {
   std::mutex m_;
 };
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
+// The exact value in its shortest round-trip form: two different attractions never share a label (and a folder).
+std::string exact(double v) { return gelmech::detail::format_value(v); }
+
+std::string joined(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ",") + exact(x);
+  return s;
 }
 
 }  // namespace
@@ -110,40 +118,88 @@ int main(int argc, char** argv) {
   app.add_option("--plot-script", plot_script, "figure script (python3 + matplotlib)")->capture_default_str();
   app.add_flag("--print-scene", print_scene, "print the resolved scene as JSON and exit");
   app.add_option("--stop-after", stop_after,
-                 "stop each run after this many target phis, keeping <out>.work/ for --resume (0: run to the end)");
-  CLI11_PARSE(app, argc, argv);
+                 "stop each run after this many target phis, keeping <out>.work/ for --resume (0: run to the end)")
+      ->check(non_negative_integer());
+  app.footer("Exit codes: 0 done; 1 bad input or a failed run; 2 bad command line; 3 stopped early (--stop-after);\n"
+             "4 results written but the figure script failed.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? exit_ok : exit_usage;
+  }
 
   try {
+    // The scene: preset, then the file, then --set; which keys were stated explicitly decides the attraction's
+    // one source of truth below.
+    std::set<std::string> stated;
     protocol::scene base = preset == "paper" ? protocol::paper_preset() : protocol::scene{};
-    if (!scene_file.empty()) base = protocol::read_scene_file(scene_file, base);
-    for (const auto& kv : overrides) protocol::apply_override(base, kv);
+    if (!scene_file.empty()) base = protocol::read_scene_file(scene_file, base, &stated);
+    for (const auto& kv : overrides) protocol::apply_override(base, kv, &stated);
     if (seeds < 1) throw_invalid_argument("gelmech-consolidate", "--seeds", seeds, "must be >= 1");
     if (jobs < 1) throw_invalid_argument("gelmech-consolidate", "--jobs", jobs, "must be >= 1");
     if (F0s.empty()) throw_invalid_argument("gelmech-consolidate", "--F0", "[]", "must name at least one value");
+    // F0: an explicit value wins over the default list; an explicit pair that disagrees is an error.
+    const bool F0_option = app.count("--F0") > 0, F0_scene = stated.count("F0") > 0;
+    if (F0_option && F0_scene && !(F0s.size() == 1 && F0s[0] == base.F0))
+      throw_invalid_argument("gelmech-consolidate", "--F0", joined(F0s),
+                             ("conflicts with F0 = " + exact(base.F0) +
+                              " stated by the scene file or --set; state the attraction once")
+                                 .c_str());
+    if (F0_scene && !F0_option) F0s = {base.F0};
+    for (std::size_t a = 0; a < F0s.size(); ++a)
+      for (std::size_t b = 0; b < a; ++b)
+        if (F0s[a] == F0s[b])
+          throw_invalid_argument("gelmech-consolidate", "--F0", joined(F0s),
+                                 ("names " + exact(F0s[a]) + " twice (two runs would share one folder)").c_str());
     std::vector<protocol::scene> scenes;
     std::vector<std::string> labels;
     for (double F0 : F0s)
       for (int s = 0; s < seeds; ++s) {
         protocol::scene sc = base;
         sc.F0 = F0;
+        if (base.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(s))
+          throw_invalid_argument("gelmech-consolidate", "seed", base.seed,
+                                 ("leaves no room for " + std::to_string(seeds) + " consecutive seeds").c_str());
         sc.seed = base.seed + static_cast<std::uint64_t>(s);
         sc.validate();
         scenes.push_back(sc);
-        labels.push_back("F0_" + fmt(F0) + "_seed_" + std::to_string(sc.seed));
+        labels.push_back("F0_" + exact(F0) + "_seed_" + std::to_string(sc.seed));
       }
     if (print_scene) {
       std::printf("%s\n", protocol::to_json(scenes.front()).dump(2).c_str());
-      return 0;
+      return exit_ok;
     }
-    while (!out.empty() && out.back() == '/') out.pop_back();
-    const fs::path results(out), work = fs::path(out + ".work");
+
+    // The folders, checked before any simulation: --out is replaced only if gelmech made it (or it is absent or
+    // empty); its work folder likewise; --resume needs a work folder to resume from.
+    while (out.size() > 1 && out.back() == '/') out.pop_back();
+    const fs::path results = fs::path(out).lexically_normal();
+    const std::string leaf = results.filename().string();
+    if (out.empty() || leaf.empty() || leaf == "." || leaf == "..")
+      throw_invalid_argument("gelmech-consolidate", "--out", out, "must name a folder (not '.', '..' or '/')");
+    const fs::path work = fs::path(results.string() + ".work");
+    io::require_replaceable(results, "gelmech-consolidate", "--out", protocol::is_unmarked_results_folder);
+    io::require_replaceable(work, "gelmech-consolidate", "--out's work folder");
+    if (resume && io::ownership_of(work) != io::ownership::owned)
+      throw_invalid_argument("gelmech-consolidate", "--resume", work.string(),
+                             "holds nothing to resume (no work folder of an interrupted study); run without --resume");
+    for (const auto& stale : io::remove_stale_stages(results))
+      std::fprintf(stderr, "gelmech-consolidate: removed %s, left by a process that no longer runs\n",
+                   stale.string().c_str());
     fs::create_directories(work);
+    io::mark_owned(work, "work");
     const auto& s0 = scenes.front();
     std::fprintf(stderr,
                  "gelmech-consolidate: %zu run(s), N = %lld, L = %.3f D, H0 = %.3f D, phi targets", scenes.size(),
                  static_cast<long long>(s0.n), s0.box_side(), s0.initial_gap());
     for (double p : s0.phi_targets) std::fprintf(stderr, " %g", p);
     std::fprintf(stderr, ", rolling %s, Brownian %s\n", protocol::to_string(s0.rolling), s0.brownian ? "on" : "off");
+    if (resume)
+      for (const auto& l : labels)
+        if (!fs::exists(work / l / "checkpoint.bin"))
+          std::fprintf(stderr, "gelmech-consolidate: %s has no checkpoint (it did not reach its first target): it "
+                               "starts from the beginning\n", l.c_str());
 
     progress_board board(labels);
     std::vector<protocol::study_run> runs(scenes.size());
@@ -172,13 +228,13 @@ int main(int argc, char** argv) {
       if (!errors[k].empty()) {
         std::fprintf(stderr, "error: run %s: %s\n(completed phis are kept in %s; rerun with --resume)\n",
                      labels[k].c_str(), errors[k].c_str(), work.string().c_str());
-        return 1;
+        return exit_error;
       }
 
     if (std::any_of(runs.begin(), runs.end(), [](const auto& r) { return !r.output.complete; })) {
       std::fprintf(stderr, "stopped after %zu target phi(s) per run as asked; %s keeps the state (--resume)\n",
                    stop_after, work.string().c_str());
-      return 3;
+      return exit_stopped;
     }
     for (auto& r : runs) r.properties = protocol::evaluate_run(r.output);
     io::staged_directory stage(results);
@@ -196,16 +252,18 @@ int main(int argc, char** argv) {
       if (plot_script.empty() || !fs::exists(plot_script)) {
         figure_note = "plot script not found: " + plot_script;
       } else {
-        const std::string cmd = "python3 '" + plot_script + "' '" + stage.path().string() + "'";
-        const int rc = std::system(cmd.c_str());
-        figures = rc == 0;
-        figure_note = figures ? "written" : "the plot script failed (exit " + std::to_string(rc) + ")";
+        // No shell: the paths go to python3 as arguments, whatever characters they hold.
+        const std::string why = run_program({"python3", plot_script, stage.path().string()});
+        figures = why.empty();
+        figure_note = figures ? "written" : "the plot script " + why;
       }
       if (!figures) std::fprintf(stderr, "warning: figures: %s\n", figure_note.c_str());
     }
     extra["figures"] = figure_note;
     extra["wall_seconds"] = board.seconds();
     protocol::write_study(stage.path(), runs, extra);  // rewrites the tables and the summary with the figure status
+    // Checked again: the folder may have changed during the study.
+    io::require_replaceable(results, "gelmech-consolidate", "--out", protocol::is_unmarked_results_folder);
     stage.commit();
     if (!keep_work) fs::remove_all(work);
 
@@ -225,9 +283,10 @@ int main(int argc, char** argv) {
       if (r.properties.phi_gel_found) std::printf("phi_gel = %.4f", r.properties.phi_gel);
       std::printf("\n");
     }
+    if (!figures && !no_figures) return exit_figures_failed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    return exit_error;
   }
-  return 0;
+  return exit_ok;
 }

@@ -7,5 +7,6 @@
 #include "gelmech/io/csv.hpp"
 #include "gelmech/io/lammps_data.hpp"
 #include "gelmech/io/lammps_dump.hpp"
+#include "gelmech/io/owned_directory.hpp"
 #include "gelmech/io/particle_column.hpp"
 #include "gelmech/io/vtk.hpp"

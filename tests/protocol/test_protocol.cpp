@@ -90,6 +90,41 @@ TEST_CASE("protocol::scene: bad values are refused, naming the parameter and the
         std::string::npos);
 }
 
+TEST_CASE("protocol::scene: numbers are not coerced: integers are integral and in range, flags are booleans") {
+  scene s;
+  CHECK(error_of([&] { protocol::apply_override(s, "n=100.7"); }).find("n = 100.7 must be an integer") !=
+        std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "threads=1.9"); }).find("threads = 1.9 must be an integer") !=
+        std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "equilibrium_window=true"); })
+            .find("equilibrium_window = true has the wrong type (expected an integer)") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "probe_every=4294967296"); })
+            .find("probe_every = 4294967296 must be an integer in [-2147483648, 2147483647]") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "seed=-1"); })
+            .find("seed = -1 must be an integer in [0, 18446744073709551615]") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "seed=1.8446744073709552e19"); }).find("seed = ") !=
+        std::string::npos);  // 2^64 as a double: one past the range
+  CHECK(error_of([&] { protocol::apply_override(s, "brownian=1"); })
+            .find("brownian = 1 has the wrong type (expected true or false)") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "mu=true"); })
+            .find("mu = true has the wrong type (expected a number)") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "phi_targets=[0.2,true]"); })
+            .find("phi_targets = [0.2,true] has the wrong type") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "threads=100000"); }).empty());  // in int's range ...
+  CHECK(error_of([&] { s.validate(); }).find("threads = 100000 must lie in [0, 1024]") != std::string::npos);  // ...
+  // Integral values in any JSON spelling are taken exactly (2e4 is 20000); the set of stated keys is reported.
+  scene t;
+  std::set<std::string> stated;
+  protocol::apply_override(t, "n=2e4", &stated);
+  protocol::apply_override(t, "seed=18446744073709551615", &stated);
+  protocol::apply_override(t, "max_hold_steps=-0.0", &stated);
+  CHECK(t.n == 20000);
+  CHECK(t.seed == 18446744073709551615ull);
+  CHECK(t.max_hold_steps == 0);
+  CHECK(stated == std::set<std::string>{"max_hold_steps", "n", "seed"});
+  CHECK(!stated.count("F0"));
+}
+
 TEST_CASE("protocol::scene: JSON round trip and command-line overrides") {
   scene s;
   protocol::apply_override(s, "n=1234");
@@ -193,14 +228,15 @@ TEST_CASE("protocol::consolidation: held states are in static equilibrium; a che
 
   const auto st = a.checkpoint();
   const auto path = (std::filesystem::temp_directory_path() / "gelmech_test_checkpoint.bin").string();
-  protocol::write_checkpoint<run_t>(path, s, st);
+  protocol::write_checkpoint<run_t>(path, s, st, {"m0"});
   const auto m1 = a.advance();
 
   const auto back = protocol::read_checkpoint<run_t>(path, s);
-  CHECK(back.step == st.step);
-  CHECK(back.particles.x == st.particles.x);
-  REQUIRE(back.contacts.size() == st.contacts.size());
-  run_t b(s, back);
+  CHECK(back.state.step == st.step);
+  CHECK(back.state.particles.x == st.particles.x);
+  CHECK(back.measurement_checksums == std::vector<std::string>{"m0"});
+  REQUIRE(back.state.contacts.size() == st.contacts.size());
+  run_t b(s, back.state);
   CHECK(b.next_target() == 1);
   const auto m1b = b.advance();
   REQUIRE(m1b.loading.size() == m1.loading.size());
@@ -210,12 +246,13 @@ TEST_CASE("protocol::consolidation: held states are in static equilibrium; a che
   }
   CHECK(b.system().state().x == a.system().state().x);
 
-  // A checkpoint of another scene is refused; a truncated file is an error, not a silent restart.
+  // A checkpoint of another scene is refused, naming what differs; a truncated file is an error, not a restart.
   scene other = s;
   other.mu = 0.4;
-  CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path, other); }).find("different scene") != std::string::npos);
+  CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path, other); })
+            .find("belongs to a different scene: mu = 0.5 in the file, 0.4 in this run") != std::string::npos);
   std::filesystem::resize_file(path, 200);
-  CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path, s); }).find("truncated") != std::string::npos);
+  CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path, s); }).find("corrupt") != std::string::npos);
   std::filesystem::remove(path);
 
   // The raw measurement survives its JSON form exactly.

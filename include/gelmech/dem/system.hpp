@@ -50,6 +50,10 @@
 namespace gelmech::dem {
 
 /// Run settings. Units: reduced (D, m, k_n) or any consistent system.
+/// The most OpenMP threads a system accepts (far above any node; a thread count beyond it is a mistake, and
+/// libgomp's per-thread stacks would exhaust memory long before).
+inline constexpr int thread_limit = 1024;
+
 template <class Real>
 struct settings {
   Real dt = 0;                       ///< time step [t]; must not exceed max_dt_fraction x the critical step
@@ -58,7 +62,7 @@ struct settings {
   int sort_every = 0;                ///< spatially sort the particle arrays every this many rebuilds (0: never).
                                      ///< Sorting reorders state(): look particles up with index_of(id).
   Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
-  int threads = 0;                   ///< OpenMP threads (0: the OpenMP default, e.g. OMP_NUM_THREADS)
+  int threads = 0;                   ///< OpenMP threads (0: the OpenMP default, e.g. OMP_NUM_THREADS), <= thread_limit
   std::size_t parallel_threshold = 4096;  ///< fewer particles than this run serially (fork/join would dominate)
   bool contact_lanes = true;  ///< evaluate lane_width contacts per law call when the law has a lane form (bitwise
                               ///< the same results; false: one contact per call, e.g. to measure the difference)
@@ -114,7 +118,9 @@ class system {
     for (int k = 0; k < 3; ++k) require_finite(where, "gravity", set_.gravity[k]);
     check_ids();
     check_time_step();
-    if (set_.threads < 0) throw_invalid_argument(where, "threads", set_.threads, "must be >= 0");
+    if (set_.threads < 0 || set_.threads > thread_limit)
+      throw_invalid_argument(where, "threads", set_.threads,
+                             ("must lie in [0, " + std::to_string(thread_limit) + "]").c_str());
     nt_ = set_.threads > 0 ? set_.threads : detail::max_threads();
     par_ = p_.size() >= set_.parallel_threshold && nt_ > 1;
 #if GELMECH_LANE_DISPATCH

@@ -131,6 +131,8 @@ struct run_state {
 template <class Law, class Thermostat>
 class consolidation {
  public:
+  using law_type = Law;
+  using thermostat_type = Thermostat;
   using system_type = dem::system<Law, Thermostat>;
   using record_type = typename system_type::contact_record;
   using state_type = run_state<record_type>;

@@ -2,7 +2,8 @@
 // are chosen at compile time per instantiation (run_scene<Law, Thermostat>) or by the scene at run time (run_scene,
 // which instantiates only the combinations a scene can name). After each target phi the raw measurement
 // (phi_<k>.json), the snapshots (LAMMPS dump and VTK .vtp) and a checkpoint are written to the work directory,
-// atomically; a run started with resume = true continues from the last checkpoint and gives the same results.
+// atomically; a run started with resume = true continues from the last checkpoint and gives the same results, after
+// verifying the checkpoint and every measurement file (checksums, the run's identity: checkpoint.hpp, integrity.hpp).
 #pragma once
 
 #include <chrono>
@@ -46,21 +47,19 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
   fs::create_directories(work, ec);
   if (ec) throw runtime_error("gelmech::protocol::run_scene: cannot create " + work.string() + ": " + ec.message());
   const fs::path ck = work / "checkpoint.bin";
+  const run_identity id = identity_of<Law, Thermostat>(sc);
   run_output out;
   out.parameters = sc;
   std::unique_ptr<C> c;
+  std::vector<std::string> checksums;  // of the measurement files written so far, recorded in each checkpoint
   if (resume && fs::exists(ck)) {
-    const auto st = read_checkpoint<C>(ck.string(), sc);
-    for (std::size_t k = 0; k < st.next_target; ++k) {
-      std::ifstream in(work / detail::phi_file(k));
-      const auto j = nlohmann::json::parse(in, nullptr, false);
-      if (j.is_discarded())
-        throw runtime_error("gelmech::protocol::run_scene: " + (work / detail::phi_file(k)).string() +
-                            " is missing or corrupt; cannot resume");
-      out.measurements.push_back(phi_measurement_from(j));
-    }
-    c = std::make_unique<C>(sc, st, progress);
-    out.resumed_at = st.next_target;
+    auto saved = read_checkpoint<C>(ck.string(), sc);
+    for (std::size_t k = 0; k < saved.state.next_target; ++k)
+      out.measurements.push_back(
+          read_measurement_file(work / detail::phi_file(k), k, id, saved.measurement_checksums[k]));
+    checksums = std::move(saved.measurement_checksums);
+    c = std::make_unique<C>(sc, saved.state, progress);
+    out.resumed_at = saved.state.next_target;
   } else {
     c = std::make_unique<C>(sc, progress);
   }
@@ -83,9 +82,9 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
       io::write_lammps_dump(work / (stem + ".dump"), m.step, m.snapshot, d, m.snapshot_coordination);
       io::write_vtp(work / (stem + ".vtp"), m.snapshot, m.snapshot_coordination);
     }
-    io::write_file_atomically(work / detail::phi_file(k), [&](std::ostream& os) { os << to_json(m).dump(); });
+    checksums.push_back(write_measurement_file(work / detail::phi_file(k), m, k, id));
     const auto st = c->checkpoint();
-    write_checkpoint<C>(ck.string(), sc, st);
+    write_checkpoint<C>(ck.string(), sc, st, checksums);
     m.snapshot = {};  // the files hold it
     out.measurements.push_back(std::move(m));
   }

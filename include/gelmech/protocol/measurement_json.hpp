@@ -1,14 +1,21 @@
 // JSON form of the raw measurements of a consolidation run (one file per target phi), so that a resumed run
 // carries the measurements of the phis it does not repeat. Doubles are written by nlohmann::json with their
-// shortest round-trip form: reading back gives the same values bit for bit.
+// shortest round-trip form: reading back gives the same values bit for bit. A measurement file wraps the measurement
+// with the index of its target, the run's identity and the checksum of the measurement's JSON text, so a resume
+// refuses a changed file, one of another target or one of another run.
 #pragma once
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "gelmech/io/atomic_file.hpp"
 #include "gelmech/protocol/consolidation.hpp"
+#include "gelmech/protocol/integrity.hpp"
 
 namespace gelmech::protocol {
 
@@ -99,6 +106,69 @@ inline phi_measurement phi_measurement_from(const nlohmann::json& j) {
   m.energies_before = energies(j.at("energies_before"));
   m.energies_after = energies(j.at("energies_after"));
   return m;
+}
+
+namespace detail {
+inline constexpr const char* measurement_format = "gelmech-measurement";
+inline constexpr int measurement_format_version = 2;
+}  // namespace detail
+
+/// Writes the measurement of target k of the run `id` to path (atomically); returns its checksum (checksum_hex of
+/// the measurement's JSON text), which the run's checkpoint records.
+inline std::string write_measurement_file(const std::filesystem::path& path, const phi_measurement& m, std::size_t k,
+                                          const run_identity& id) {
+  const nlohmann::json body = to_json(m);
+  const std::string text = body.dump();
+  const std::string sum = checksum_hex(text);
+  const nlohmann::json head = {{"format", detail::measurement_format},
+                               {"format_version", detail::measurement_format_version},
+                               {"index", k},
+                               {"identity", id.to_json()},
+                               {"checksum", sum}};
+  io::write_file_atomically(path, [&](std::ostream& os) {
+    // The measurement's own text follows the header verbatim, so the checksum covers exactly what was written.
+    const std::string h = head.dump();
+    os << h.substr(0, h.size() - 1) << ",\"measurement\":" << text << "}";
+  });
+  return sum;
+}
+
+/// Reads the measurement file of target k written by the run `id`; `expected_checksum` is the one its checkpoint
+/// recorded. Throws gelmech::runtime_error naming the file and what is wrong (missing, not JSON, another target,
+/// another run, a checksum that does not match its contents or the checkpoint's).
+inline phi_measurement read_measurement_file(const std::filesystem::path& path, std::size_t k, const run_identity& id,
+                                             const std::string& expected_checksum) {
+  const std::string where = "gelmech::protocol::read_measurement_file: " + path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw runtime_error(where + " is missing; cannot resume");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw runtime_error(where + " is not valid JSON (corrupt); cannot resume");
+  if (j.value("format", std::string()) != detail::measurement_format ||
+      j.value("format_version", 0) != detail::measurement_format_version)
+    throw runtime_error(where + " is not a gelmech measurement file of format " +
+                        std::to_string(detail::measurement_format_version) + " (rerun the study without --resume)");
+  if (!j.contains("index") || !j["index"].is_number_unsigned() || j["index"].get<std::size_t>() != k)
+    throw runtime_error(where + " is the measurement of another target (index " +
+                        (j.contains("index") ? j["index"].dump() : std::string("missing")) + ", expected " +
+                        std::to_string(k) + ")");
+  const auto saved = run_identity::from_json(j.value("identity", nlohmann::json{}), path.string());
+  if (const auto why = id.mismatch(saved); !why.empty())
+    throw runtime_error(where + " belongs to another run: it " + why);
+  if (!j.contains("measurement") || !j.contains("checksum") || !j["checksum"].is_string())
+    throw runtime_error(where + " has no measurement or no checksum");
+  const std::string sum = checksum_hex(j["measurement"].dump());
+  if (sum != j["checksum"].get<std::string>())
+    throw runtime_error(where + " is corrupt: its checksum does not match its contents");
+  if (sum != expected_checksum)
+    throw runtime_error(where + " is not the file the checkpoint recorded (checksum " + sum + ", the checkpoint says " +
+                        expected_checksum + ")");
+  try {
+    return phi_measurement_from(j["measurement"]);
+  } catch (const nlohmann::json::exception& e) {
+    throw runtime_error(where + " has a measurement that does not read back: " + e.what());
+  }
 }
 
 }  // namespace gelmech::protocol

@@ -3,7 +3,9 @@
 // each run, all written into a staged directory that replaces the old folder only when complete (io::staged_directory).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -13,6 +15,7 @@
 
 #include "gelmech/io/atomic_file.hpp"
 #include "gelmech/io/csv.hpp"
+#include "gelmech/io/owned_directory.hpp"
 #include "gelmech/io/vtk.hpp"
 #include "gelmech/protocol/evaluate.hpp"
 #include "gelmech/protocol/run_output.hpp"
@@ -59,7 +62,30 @@ inline double spread_of(const std::vector<double>& v) {  // sample standard devi
 }
 }  // namespace detail
 
-/// Writes the tables, the summary and the snapshots into dir (an existing, empty staging directory).
+/// The files and folders write_study and the figure script put into a results folder.
+inline const std::vector<std::string>& results_folder_entries() {
+  static const std::vector<std::string> names{
+      "properties.csv", "stress_strain.csv", "contact_numbers.csv", "fits.csv",     "theory_curve.csv",
+      "aggregate.csv",  "summary.json",      "snapshots",           "figures",      io::owner_marker};
+  return names;
+}
+
+/// A results folder of gelmech 0.1 before it marked its folders: only the entries write_study and the figure script
+/// make, and a summary.json that names a gelmech version. (Such a folder may be replaced like a marked one.)
+inline bool is_unmarked_results_folder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto& known = results_folder_entries();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (std::find(known.begin(), known.end(), it->path().filename().string()) == known.end()) return false;
+  if (ec) return false;
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.is_object() && j.contains("gelmech_version");
+}
+
+/// Writes the tables, the summary and the snapshots into dir (an existing, empty staging directory), and marks it as
+/// a folder gelmech made (io::mark_owned), so a later study may replace it.
 inline void write_study(const std::filesystem::path& dir, const std::vector<study_run>& runs,
                         const nlohmann::json& extra_summary = {}) {
   namespace fs = std::filesystem;
@@ -202,6 +228,7 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   curve.save(dir / "theory_curve.csv");
   agg.save(dir / "aggregate.csv");
   io::write_file_atomically(dir / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
+  io::mark_owned(dir, "results");
 }
 
 }  // namespace gelmech::protocol

@@ -8,8 +8,11 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -141,7 +144,7 @@ struct scene {
     if (max_relax_steps < 0) throw_invalid_argument(where, "max_relax_steps", max_relax_steps, "must be >= 0");
     require_positive(where, "wall_damp", wall_damp);
     require_nonnegative(where, "gel_stress", gel_stress);
-    if (threads < 0) throw_invalid_argument(where, "threads", threads, "must be >= 0");
+    if (threads < 0 || threads > 1024) throw_invalid_argument(where, "threads", threads, "must lie in [0, 1024]");
     const double L = box_side();
     if (L < 3) throw_invalid_argument(where, "box side L", L, "must be >= 3 D (raise n or lower aspect)");
     const double g = gilabert_number();
@@ -198,18 +201,66 @@ inline nlohmann::json to_json(const scene& s) {
 }
 
 namespace detail {
-template <class T>
-void read_field(const nlohmann::json& j, const char* key, T& out) {
-  try {
-    out = j.get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw_invalid_argument("gelmech::protocol::scene", key, j.dump().c_str(), "has the wrong type");
+[[noreturn]] inline void wrong_type(const char* key, const nlohmann::json& j, const char* expected) {
+  throw_invalid_argument("gelmech::protocol::scene", key, j.dump().c_str(),
+                         (std::string("has the wrong type (expected ") + expected + ")").c_str());
+}
+inline void read_field(const nlohmann::json& j, const char* key, double& out) {
+  if (!j.is_number()) wrong_type(key, j, "a number");  // is_number() is false for true/false
+  out = j.get<double>();
+}
+inline void read_field(const nlohmann::json& j, const char* key, bool& out) {
+  if (!j.is_boolean()) wrong_type(key, j, "true or false");
+  out = j.get<bool>();
+}
+inline void read_field(const nlohmann::json& j, const char* key, std::string& out) {
+  if (!j.is_string()) wrong_type(key, j, "a string");
+  out = j.get<std::string>();
+}
+inline void read_field(const nlohmann::json& j, const char* key, std::vector<double>& out) {
+  if (!j.is_array()) wrong_type(key, j, "an array of numbers");
+  std::vector<double> v;
+  for (const auto& e : j) {
+    if (!e.is_number()) wrong_type(key, j, "an array of numbers");
+    v.push_back(e.get<double>());
+  }
+  out = std::move(v);
+}
+/// Integers must be integers (100.7 is an error, not 100; 2e4 is 20000) in the range of the field's type (a
+/// negative seed or a probe_every beyond int is an error, not a wrapped value).
+template <class Int>
+std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>> read_field(const nlohmann::json& j,
+                                                                                    const char* key, Int& out) {
+  const auto lo = std::numeric_limits<Int>::min();
+  const auto hi = std::numeric_limits<Int>::max();
+  const std::string range = "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (j.is_number_unsigned()) {
+    const auto v = j.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(hi)) throw_invalid_argument("gelmech::protocol::scene", key, v, range.c_str());
+    out = static_cast<Int>(v);
+  } else if (j.is_number_integer()) {
+    const auto v = j.get<std::int64_t>();
+    if (v < 0 && !std::is_signed_v<Int>) throw_invalid_argument("gelmech::protocol::scene", key, v, range.c_str());
+    if (std::is_signed_v<Int> && (v < static_cast<std::int64_t>(lo) || v > static_cast<std::int64_t>(hi)))
+      throw_invalid_argument("gelmech::protocol::scene", key, v, range.c_str());
+    out = static_cast<Int>(v);
+  } else if (j.is_number_float()) {
+    const double v = j.get<double>();
+    // An integral float within range (2e4); the bounds as doubles are exact powers of two (hi + 1).
+    const double hi_plus_one = 2.0 * static_cast<double>(static_cast<Int>(hi / 2 + 1));
+    if (!(std::floor(v) == v && v >= static_cast<double>(lo) && v < hi_plus_one))
+      throw_invalid_argument("gelmech::protocol::scene", key, v, range.c_str());
+    out = static_cast<Int>(v);
+  } else {
+    wrong_type(key, j, "an integer");
   }
 }
 }  // namespace detail
 
-/// Sets the fields named in j; unknown keys are errors (a typo must not silently keep a default).
-inline void apply_json(scene& s, const nlohmann::json& j) {
+/// Sets the fields named in j; unknown keys are errors (a typo must not silently keep a default). Numbers are not
+/// coerced: an integer field takes only an integral value in its range, a flag only true or false. The keys set
+/// are added to *keys_set when given (so that a caller knows which values were stated explicitly).
+inline void apply_json(scene& s, const nlohmann::json& j, std::set<std::string>* keys_set = nullptr) {
   if (!j.is_object()) throw_invalid_argument("gelmech::protocol::scene", "json", j.dump().c_str(), "must be an object");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
@@ -225,28 +276,29 @@ inline void apply_json(scene& s, const nlohmann::json& j) {
       known = true;
     }
     if (!known) throw_invalid_argument("gelmech::protocol::scene", "key", k.c_str(), "is not a scene parameter");
+    if (keys_set) keys_set->insert(k);
   }
 }
 
 /// Applies one command-line override `key=value`; the value is JSON (a number, true/false, [..]) or, failing
 /// that, a string.
-inline void apply_override(scene& s, const std::string& kv) {
+inline void apply_override(scene& s, const std::string& kv, std::set<std::string>* keys_set = nullptr) {
   const auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0)
     throw_invalid_argument("gelmech::protocol::scene", "override", kv.c_str(), "must be key=value");
   const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
   nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
   if (v.is_discarded()) v = value;
-  apply_json(s, nlohmann::json{{key, v}});
+  apply_json(s, nlohmann::json{{key, v}}, keys_set);
 }
 
-inline scene read_scene_file(const std::string& path, scene base = scene{}) {
+inline scene read_scene_file(const std::string& path, scene base = scene{}, std::set<std::string>* keys_set = nullptr) {
   std::ifstream in(path);
   if (!in) throw_invalid_argument("gelmech::protocol::read_scene_file", "path", path.c_str(), "cannot be opened");
   nlohmann::json j = nlohmann::json::parse(in, nullptr, false, /*ignore_comments=*/true);
   if (j.is_discarded())
     throw_invalid_argument("gelmech::protocol::read_scene_file", "path", path.c_str(), "is not valid JSON");
-  apply_json(base, j);
+  apply_json(base, j, keys_set);
   return base;
 }
 

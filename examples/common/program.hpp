@@ -1,0 +1,68 @@
+// What gelmech's programs share: their exit codes and how they run a helper program (without a shell).
+#pragma once
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+extern char** environ;
+#endif
+
+namespace gelmech_programs {
+
+/// Exit codes of gelmech's programs (README, docs/protocol.md).
+enum exit_code : int {
+  exit_ok = 0,               ///< done
+  exit_error = 1,            ///< bad input (a parameter, a file) or a run that failed; the message says which
+  exit_usage = 2,            ///< the command line does not parse (unknown option, missing value)
+  exit_stopped = 3,          ///< stopped early as asked (--stop-after); the work folder keeps the state
+  exit_figures_failed = 4,   ///< the results are written, but the figure script failed
+};
+
+/// CLI11 check for an unsigned option: digits only, so "-1" is refused rather than wrapped to 2^64 - 1.
+inline CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+          return "must be an integer >= 0, got " + s;
+        return "";
+      },
+      "INT>=0");
+}
+
+/// Runs argv[0] (looked up in PATH) with the arguments argv, without a shell (no quoting, no expansion), waits for
+/// it and returns "" if it exited with status 0, else what went wrong ("exited with status 1", "was killed by
+/// signal 9", "cannot be started: No such file or directory").
+inline std::string run_program(const std::vector<std::string>& argv) {
+#if defined(__unix__) || defined(__APPLE__)
+  if (argv.empty()) return "no program given";
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = ::posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ);
+  if (rc != 0) return "cannot be started: " + std::string(std::strerror(rc));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return "cannot be waited for: " + std::string(std::strerror(errno));
+  if (WIFEXITED(status)) {
+    if (WEXITSTATUS(status) == 0) return "";
+    // posix_spawnp reports an exec failure through status 127 of the child on some C libraries.
+    return "exited with status " + std::to_string(WEXITSTATUS(status));
+  }
+  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+  return "ended abnormally";
+#else
+  (void)argv;
+  return "running a program is not supported on this platform";
+#endif
+}
+
+}  // namespace gelmech_programs
