@@ -8,5 +8,6 @@ cd "$(dirname "$0")"
 source scripts/deps.sh
 gelmech_install_deps
 gelmech_configure build
-cmake --build build -j"$(nproc)" --target gelmech-consolidate >/dev/null
+echo "gelmech: building gelmech-consolidate (about 3 minutes the first time on 2 cores)" >&2
+cmake --build build -j"$(nproc)" --target gelmech-consolidate >&2
 exec ./build/examples/protocol/gelmech-consolidate "$@"

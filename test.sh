@@ -6,5 +6,6 @@ cd "$(dirname "$0")"
 source scripts/deps.sh
 gelmech_install_deps
 gelmech_configure build
+echo "gelmech: building the tests and programs (about 8 minutes the first time on 2 cores)" >&2
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"

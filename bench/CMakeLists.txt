@@ -1,10 +1,11 @@
-# gelmech benchmarks (Google Benchmark). `cmake --build build --target bench` builds them all; each module's
-# benchmarks live in bench/<module>/ and add themselves to the bench target with gelmech_add_bench().
+# gelmech benchmarks (Google Benchmark). `cmake --build build --target bench` builds them all (they are not part of
+# the default build, so ./test.sh does not wait for them; CI builds them); each module's benchmarks live in
+# bench/<module>/ and add themselves to the bench target with gelmech_add_bench().
 find_package(benchmark REQUIRED)
 add_custom_target(bench)
 function(gelmech_add_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${B_SOURCES})
+  add_executable(${name} EXCLUDE_FROM_ALL ${B_SOURCES})
   target_link_libraries(${name} PRIVATE gelmech::gelmech benchmark::benchmark ${B_LIBS})
   add_dependencies(bench ${name})
 endfunction()

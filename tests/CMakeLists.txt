@@ -1,9 +1,10 @@
 # gelmech tests (doctest, discovered by ctest). Each module keeps its tests in tests/<module>/ with its own
-# CMakeLists.txt that calls gelmech_add_test(); every test executable is built as C++17 and as C++20.
+# CMakeLists.txt that calls gelmech_add_test(); every test executable is built as C++17, and also as C++20 with
+# GELMECH_TEST_CXX20=ON (CI does; the default build compiles each test once, so ./test.sh stays short).
 find_package(doctest REQUIRED)
 include(doctest)
 
-option(GELMECH_TEST_CXX20 "Also build every test as C++20" ON)
+option(GELMECH_TEST_CXX20 "Also build every test as C++20" OFF)
 set(GELMECH_SANITIZE "" CACHE STRING "Sanitizers for tests, e.g. address,undefined")
 set(GELMECH_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -2,11 +2,11 @@
 # see docs/performance.md) and Google Benchmark microbenchmarks of the kernels (bench_dem_kernels).
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(gelmech-gel-prep gel_prep.cpp)
+add_executable(gelmech-gel-prep EXCLUDE_FROM_ALL gel_prep.cpp)
 target_link_libraries(gelmech-gel-prep PRIVATE gelmech::dem CLI11::CLI11)
 add_dependencies(bench gelmech-gel-prep)
 
-add_executable(bench_dem_gel bench_dem_gel.cpp)
+add_executable(bench_dem_gel EXCLUDE_FROM_ALL bench_dem_gel.cpp)
 target_link_libraries(bench_dem_gel PRIVATE gelmech::dem CLI11::CLI11)
 add_dependencies(bench bench_dem_gel)
 

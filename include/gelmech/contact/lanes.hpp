@@ -100,8 +100,8 @@ GELMECH_ALWAYS_INLINE bool any(Mask m) noexcept {
 template <class P>
 struct v3 {
   P x, y, z;
-  v3& operator+=(const v3& o) noexcept { x += o.x; y += o.y; z += o.z; return *this; }
-  v3& operator-=(const v3& o) noexcept { x -= o.x; y -= o.y; z -= o.z; return *this; }
+  GELMECH_ALWAYS_INLINE v3& operator+=(const v3& o) noexcept { x += o.x; y += o.y; z += o.z; return *this; }
+  GELMECH_ALWAYS_INLINE v3& operator-=(const v3& o) noexcept { x -= o.x; y -= o.y; z -= o.z; return *this; }
 };
 template <class P> GELMECH_ALWAYS_INLINE v3<P> operator+(const v3<P>& a, const v3<P>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class P> GELMECH_ALWAYS_INLINE v3<P> operator-(const v3<P>& a, const v3<P>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -155,7 +155,7 @@ struct lane_state {
 };
 /// Packs W contacts' pair states (s[0..W-1]) into one lane_state; dt is taken from s[0].
 template <class Real, int W>
-lane_state<Real, W> to_lanes(const pair_state<Real>* s) noexcept {
+GELMECH_ALWAYS_INLINE lane_state<Real, W> to_lanes(const pair_state<Real>* s) noexcept {
   lane_state<Real, W> t{};
   auto put = [](lanes::v3<lanes::pack<Real, W>>& v, int l, const vec3<Real>& x) {
     v.x[l] = x[0];
@@ -184,7 +184,7 @@ struct lane_out {
   using P = lanes::pack<Real, W>;
   lanes::v3<P> force, torque_i, torque_j;
   P fn_elastic, fn_damping, fn_cohesion;
-  P fn_total() const noexcept { return fn_elastic + fn_damping + fn_cohesion; }
+  GELMECH_ALWAYS_INLINE P fn_total() const noexcept { return fn_elastic + fn_damping + fn_cohesion; }
 };
 
 #if defined(__GNUC__) && !defined(__clang__)
