@@ -86,6 +86,24 @@ struct contact_energy {
   double elastic() const noexcept { return normal + tangential + rolling; }
 };
 
+/// Steps and wall time of one stage of the protocol (a probe's copy of the system counts its own steps).
+struct stage_cost {
+  std::uint64_t steps = 0;
+  double seconds = 0;  ///< wall time (machine-dependent; everything else of a measurement is deterministic)
+};
+
+/// Where one target phi's work went: the compression to it, the free-wall relaxation, the loading increments
+/// (wall moves), the holds at each loading point, and the decompression probes (moves and holds of the copies).
+struct target_costs {
+  stage_cost compress, relax, moves, holds, probes;
+  std::uint64_t steps() const noexcept {
+    return compress.steps + relax.steps + moves.steps + holds.steps + probes.steps;
+  }
+  double seconds() const noexcept {
+    return compress.seconds + relax.seconds + moves.seconds + holds.seconds + probes.seconds;
+  }
+};
+
 /// Everything measured at one target phi.
 struct phi_measurement {
   double phi_target = 0;
@@ -103,6 +121,7 @@ struct phi_measurement {
   std::vector<contact_energy> energies_before, energies_after;  ///< at loading points 0 and 1
   dem::particles<double> snapshot;      ///< all particles at the relaxed state
   std::vector<int> snapshot_coordination;
+  target_costs costs;                   ///< what reaching and testing this target cost
 };
 
 /// Progress reports: the phase name, the fraction of the whole run done (0..1) and the step count.
@@ -190,11 +209,19 @@ class consolidation {
     if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::advance", "next target", next_,
                                            "is past the last target phi");
     const double target = sc_.phi_targets[next_];
-    compress_to(target);
+    costs_ = target_costs{};
+    {
+      const stage_timer t(costs_.compress, *sys_);
+      compress_to(target);
+    }
     phi_measurement m;
     m.phi_target = target;
-    relax_walls(m);
+    {
+      const stage_timer t(costs_.relax, *sys_);
+      relax_walls(m);
+    }
     test(m);
+    m.costs = costs_;
     ++next_;
     return m;
   }
@@ -209,6 +236,26 @@ class consolidation {
   std::size_t bot0_ = 0, top0_ = 0;
   std::size_t next_ = 0;
   double done_ = 0;  // progress fraction
+  target_costs costs_;  // of the target in progress
+
+  // Adds the steps a system made and the wall time elapsed during its lifetime to a stage's cost.
+  class stage_timer {
+   public:
+    stage_timer(stage_cost& c, const system_type& s)
+        : c_(c), s_(s), steps0_(s.step_count()), t0_(std::chrono::steady_clock::now()) {}
+    ~stage_timer() {
+      c_.steps += s_.step_count() - steps0_;
+      c_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+    stage_timer(const stage_timer&) = delete;
+    stage_timer& operator=(const stage_timer&) = delete;
+
+   private:
+    stage_cost& c_;
+    const system_type& s_;
+    std::uint64_t steps0_;
+    std::chrono::steady_clock::time_point t0_;
+  };
 
   Thermostat make_thermostat() const {
     if constexpr (std::is_same_v<Thermostat, dem::langevin<double>>) {
@@ -424,14 +471,23 @@ class consolidation {
     const double share = 0.65 / double(sc_.phi_targets.size());
     const double start = done_;
     const auto max_inc = static_cast<int>(std::floor(sc_.max_test_strain / de + 1e-9));
-    m.loading.push_back(hold(*sys_, 0.0));
+    {
+      const stage_timer t(costs_.holds, *sys_);
+      m.loading.push_back(hold(*sys_, 0.0));
+    }
     record_structure(m);
     m.energies_before = energies(*sys_);
     double modulus = 0;  // running estimate from the first increments, for the offset criterion
     for (int k = 1; k <= max_inc; ++k) {
       const double strain = k * de;
-      move_gap(*sys_, de * h_ref);
-      m.loading.push_back(hold(*sys_, strain));
+      {
+        const stage_timer t(costs_.moves, *sys_);
+        move_gap(*sys_, de * h_ref);
+      }
+      {
+        const stage_timer t(costs_.holds, *sys_);
+        m.loading.push_back(hold(*sys_, strain));
+      }
       // No finite modulus (not gelled): the stress rise over two increments is below gel_stress.
       if (k == 2 && std::abs(m.loading[2].sigma() - m.loading[0].sigma()) < sc_.gel_stress) break;
       if (k == 1) m.energies_after = energies(*sys_);
@@ -466,10 +522,11 @@ class consolidation {
   }
 
   // A copy of the loaded network unloads in steps until its stress falls to zero.
-  probe decompress(double h_ref, double strain, double baseline, bool first) const {
+  probe decompress(double h_ref, double strain, double baseline, bool first) {
     probe pr;
     pr.from_strain = strain;
     system_type s = *sys_;
+    const stage_timer timer(costs_.probes, s);
     pr.unloading.push_back(hold(s, strain));  // the loaded state (already at equilibrium: one window)
     double e = strain;
     pr.residual_strain = std::numeric_limits<double>::quiet_NaN();

@@ -65,6 +65,10 @@ inline nlohmann::json to_json(const phi_measurement& m) {
   };
   j["energies_before"] = energies(m.energies_before);
   j["energies_after"] = energies(m.energies_after);
+  auto stage = [](const stage_cost& c) { return nlohmann::json{c.steps, c.seconds}; };
+  const auto& c = m.costs;
+  j["costs"] = {{"compress", stage(c.compress)}, {"relax", stage(c.relax)}, {"moves", stage(c.moves)},
+                {"holds", stage(c.holds)},       {"probes", stage(c.probes)}};
   return j;
 }
 
@@ -105,6 +109,16 @@ inline phi_measurement phi_measurement_from(const nlohmann::json& j) {
   };
   m.energies_before = energies(j.at("energies_before"));
   m.energies_after = energies(j.at("energies_after"));
+  const auto& c = j.at("costs");
+  auto stage = [&](const char* name, stage_cost& out) {
+    out.steps = c.at(name).at(0).get<std::uint64_t>();
+    out.seconds = c.at(name).at(1).get<double>();
+  };
+  stage("compress", m.costs.compress);
+  stage("relax", m.costs.relax);
+  stage("moves", m.costs.moves);
+  stage("holds", m.costs.holds);
+  stage("probes", m.costs.probes);
   return m;
 }
 

@@ -66,7 +66,8 @@ inline double spread_of(const std::vector<double>& v) {  // sample standard devi
 inline const std::vector<std::string>& results_folder_entries() {
   static const std::vector<std::string> names{
       "properties.csv", "stress_strain.csv", "contact_numbers.csv", "fits.csv",     "theory_curve.csv",
-      "aggregate.csv",  "summary.json",      "snapshots",           "figures",      io::owner_marker};
+      "aggregate.csv",  "costs.csv",         "summary.json",        "snapshots",    "figures",
+      io::owner_marker};
   return names;
 }
 
@@ -102,6 +103,11 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   csv_table fits("fits", {"run", "F0", "seed", "quantity", "ok", "exponent", "exponent_se", "prefactor",
                           "prefactor_se", "r2", "points", "why"});
   csv_table curve("theory_curve", {"run", "F0", "seed", "phi", "P_Y_model", "yield_strain_model"});
+  // Where the work went, per run and target (steps are deterministic; seconds are this machine's wall time, and
+  // for the targets before a --resume those of the interrupted invocation).
+  csv_table costs("costs", {"run", "F0", "seed", "phi_target", "particles", "compress_steps", "relax_steps",
+                            "move_steps", "hold_steps", "probe_steps", "compress_s", "relax_s", "move_s", "hold_s",
+                            "probe_s", "total_steps", "total_s"});
   nlohmann::json summary;
   summary["gelmech_version"] = std::to_string(GELMECH_VERSION_MAJOR) + "." + std::to_string(GELMECH_VERSION_MINOR) +
                                "." + std::to_string(GELMECH_VERSION_PATCH);
@@ -137,6 +143,11 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
         for (const auto& q : m.probes[b].unloading)
           ss.add_row({r.label, F0, seed, p.phi_target, p.phi, "unloading_" + std::to_string(b), q.strain, q.sigma(),
                       q.sigma_top, q.sigma_bottom, double(q.hold_steps), double(q.converged)});
+      const auto& c = m.costs;
+      costs.add_row({r.label, F0, seed, p.phi_target, double(o.particles), double(c.compress.steps),
+                     double(c.relax.steps), double(c.moves.steps), double(c.holds.steps), double(c.probes.steps),
+                     c.compress.seconds, c.relax.seconds, c.moves.seconds, c.holds.seconds, c.probes.seconds,
+                     double(c.steps()), c.seconds()});
       for (std::size_t z = 0; z < p.z_fraction.size(); ++z)
         zd.add_row({r.label, F0, seed, p.phi_target, p.phi, double(z), p.z_fraction[z]});
       nlohmann::json pj;
@@ -227,6 +238,7 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   fits.save(dir / "fits.csv");
   curve.save(dir / "theory_curve.csv");
   agg.save(dir / "aggregate.csv");
+  costs.save(dir / "costs.csv");
   io::write_file_atomically(dir / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
   io::mark_owned(dir, "results");
 }
