@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <string>
 
 #include <gelmech/protocol.hpp>
@@ -260,6 +262,19 @@ TEST_CASE("protocol::consolidation: held states are in static equilibrium; a che
   const auto m1j = protocol::phi_measurement_from(nlohmann::json::parse(j.dump()));
   CHECK(protocol::to_json(m1j) == j);
   CHECK(m1j.loading.back().sigma_bottom == m1.loading.back().sigma_bottom);
+}
+
+TEST_CASE("protocol::consolidation: a state shows a modulus only if its stress rises by gel_stress") {
+  // The measured cases of docs/accuracy.md: gelled states rose by >= 3.1e-5 over two increments, suspensions by
+  // at most 2.1e-7 or fell (by up to 1.4e-6: the case an |rise| test took for a gel).
+  CHECK(protocol::shows_modulus(1.965e-6, 1.965e-6 + 3.13e-5, 1e-6));
+  CHECK(protocol::shows_modulus(0.0, 1e-6, 1e-6));
+  CHECK(!protocol::shows_modulus(1.933e-6, 1.933e-6 - 1.428e-6, 1e-6));
+  CHECK(!protocol::shows_modulus(6.971e-7, 6.971e-7 + 2.115e-7, 1e-6));
+  CHECK(!protocol::shows_modulus(0.0, 9.99e-7, 1e-6));
+  CHECK(!protocol::shows_modulus(0.0, std::numeric_limits<double>::quiet_NaN(), 1e-6));
+  CHECK(protocol::shows_modulus(0.0, 0.0, 0.0));  // gel_stress = 0: any rise or none, but not a fall
+  CHECK(!protocol::shows_modulus(0.0, -1e-12, 0.0));
 }
 
 TEST_CASE("protocol::evaluate: a measurement with a known modulus, yield points and load-bearing set") {

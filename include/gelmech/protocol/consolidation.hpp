@@ -138,6 +138,15 @@ inline std::string short_number(double v) {  // progress messages: 4 significant
 }  // namespace detail
 using detail::short_number;
 
+/// Whether a loaded state has a finite modulus: its stress rose by at least gel_stress over the first two
+/// increments. Signed: a stress that falls (the relaxed state still settling) is no rise, and NaN is none.
+/// (Until 2026-12 |rise| was compared, and a suspension whose stress fell by 1.4e-6 was loaded to max_test_strain
+/// with 101 holds, half the default study's time; over 40 tested states the rises of gelled ones were >= 3.1e-5,
+/// of the others <= 2.1e-7: docs/accuracy.md.)
+inline bool shows_modulus(double sigma_0, double sigma_2, double gel_stress) noexcept {
+  return sigma_2 - sigma_0 >= gel_stress;
+}
+
 /// The saved state between target phis (see save/resume in checkpoint.hpp).
 template <class Record>
 struct run_state {
@@ -488,8 +497,7 @@ class consolidation {
         const stage_timer t(costs_.holds, *sys_);
         m.loading.push_back(hold(*sys_, strain));
       }
-      // No finite modulus (not gelled): the stress rise over two increments is below gel_stress.
-      if (k == 2 && std::abs(m.loading[2].sigma() - m.loading[0].sigma()) < sc_.gel_stress) break;
+      if (k == 2 && !shows_modulus(m.loading[0].sigma(), m.loading[2].sigma(), sc_.gel_stress)) break;
       if (k == 1) m.energies_after = energies(*sys_);
       if (k <= 3) modulus = (m.loading.back().sigma() - m.loading.front().sigma()) / strain;
       // Probes until two in a row fail to recover (the yield strain is then bracketed; later probes only cost).
