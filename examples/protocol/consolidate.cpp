@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <limits>
@@ -41,32 +42,104 @@ using namespace gelmech_programs;
 
 namespace {
 
-// Progress of all runs on stderr, at most every two seconds, with an ETA from the mean fraction done.
+// Progress of all runs on stderr, at most every two seconds. The ETA comes from measured rates: each run reports
+// the steps it did and an estimate of those left (protocol::progress_info); its own measured step rate turns them
+// into seconds, and the runs still to come are scheduled onto the free jobs (longest first) like the study does.
 class progress_board {
  public:
-  explicit progress_board(std::vector<std::string> labels)
-      : labels_(std::move(labels)), done_(labels_.size(), 0.0), t0_(std::chrono::steady_clock::now()) {}
-  void update(std::size_t run, double fraction, const std::string& phase, bool force = false) {
+  // prior_steps: the protocol's estimate of each run's steps from its scene alone.
+  progress_board(std::vector<std::string> labels, const std::vector<double>& prior_steps, int jobs)
+      : labels_(std::move(labels)), runs_(labels_.size()), jobs_(std::max(1, jobs)),
+        t0_(std::chrono::steady_clock::now()) {
+    for (std::size_t k = 0; k < runs_.size(); ++k) runs_[k].prior = prior_steps[k];
+  }
+  void start(std::size_t run) {
     std::lock_guard<std::mutex> lock(m_);
-    done_[run] = fraction;
-    const double now = seconds();
-    if (!force && now - last_ < 2.0) return;
-    last_ = now;
-    double f = 0;
-    for (double d : done_) f += d;
-    f /= double(done_.size());
-    char eta[64] = "--";
-    if (f > 0.01) std::snprintf(eta, sizeof eta, "%.0f s", now * (1 - f) / f);
-    std::fprintf(stderr, "[%6.0f s] %5.1f %% done, ETA %s | %s: %s\n", now, 100 * f, eta, labels_[run].c_str(),
-                 phase.c_str());
+    runs_[run].started = seconds_locked();
+  }
+  void update(std::size_t run, const protocol::progress_info& p) {
+    std::lock_guard<std::mutex> lock(m_);
+    auto& r = runs_[run];
+    if (r.first_steps < 0) {  // the first report of this invocation: steps before it were done earlier (resume)
+      r.first_steps = p.steps_done;
+      r.first_time = seconds_locked();
+    }
+    r.done = p.steps_done;
+    r.left = p.steps_remaining;
+    r.time = seconds_locked();
+    r.samples.emplace_back(r.time, r.done);
+    while (r.samples.size() > 2 && r.time - r.samples[1].first >= window_seconds) r.samples.pop_front();
+    print(run, p.phase, false);
+  }
+  void finish(std::size_t run, const std::string& what) {
+    std::lock_guard<std::mutex> lock(m_);
+    runs_[run].finished = true;
+    runs_[run].left = 0;
+    print(run, what, true);
   }
   double seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
 
  private:
+  struct run_progress {
+    double started = -1, first_time = 0, time = 0, first_steps = -1, done = 0, left = 0, prior = 0;
+    bool finished = false;
+    std::deque<std::pair<double, double>> samples;  // (time, steps done) over the last window_seconds
+  };
+  // The step rate is measured over the last half minute: it follows the machine's load (other runs finishing,
+  // other programs) rather than the average since the start.
+  static constexpr double window_seconds = 30;
+  double seconds_locked() const { return seconds(); }
+  // Remaining seconds of the study, or < 0 when no rate has been measured yet.
+  double eta() const {
+    double rate_sum = 0, ratio_sum = 0;
+    int rated = 0, active = 0;
+    std::vector<double> left;  // seconds left per unfinished run
+    for (const auto& r : runs_) {
+      if (r.finished || r.first_steps < 0) continue;
+      const double dt = r.time - r.samples.front().first, ds = r.done - r.samples.front().second;
+      if (dt > 1 && ds > 0) {
+        rate_sum += ds / dt;
+        ++rated;
+      }
+      left.push_back(r.left);
+      if (r.prior > 0) ratio_sum += (r.done + r.left) / r.prior;
+      ++active;
+    }
+    if (rated == 0) return -1;
+    const double rate = rate_sum / rated;  // steps per second of one run on one job
+    for (double& l : left) l /= rate;
+    // Runs not started yet: their scene's estimate, corrected by how the running runs' estimates compare with
+    // their scenes' (the protocol's estimate is a rough one; the running runs have measured better).
+    const double ratio = active > 0 && ratio_sum > 0 ? ratio_sum / active : 1.0;
+    for (const auto& r : runs_)
+      if (!r.finished && r.first_steps < 0) left.push_back(r.prior * ratio / rate);
+    // Longest first onto the job slots; the study ends with the last slot.
+    std::sort(left.rbegin(), left.rend());
+    std::vector<double> slot(static_cast<std::size_t>(jobs_), 0.0);
+    for (double t : left) *std::min_element(slot.begin(), slot.end()) += t;
+    return *std::max_element(slot.begin(), slot.end());
+  }
+  void print(std::size_t run, const std::string& phase, bool force) {
+    const double now = seconds_locked();
+    if (!force && now - last_ < 2.0) return;
+    last_ = now;
+    double done = 0, total = 0;
+    for (const auto& r : runs_) {
+      done += r.finished ? 1.0 : (r.done + r.left > 0 ? r.done / (r.done + r.left) : 0.0);
+      total += 1;
+    }
+    char text[64] = "--";
+    const double e = eta();
+    if (e >= 0) std::snprintf(text, sizeof text, "%.0f s", e);
+    std::fprintf(stderr, "[%6.0f s] %5.1f %% done, ETA %s | %s: %s\n", now, 100 * done / total, text,
+                 labels_[run].c_str(), phase.c_str());
+  }
+
   std::vector<std::string> labels_;
-  std::vector<double> done_;
+  std::vector<run_progress> runs_;
+  int jobs_;
   std::chrono::steady_clock::time_point t0_;
   double last_ = -1e9;
   std::mutex m_;
@@ -201,7 +274,9 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "gelmech-consolidate: %s has no checkpoint (it did not reach its first target): it "
                                "starts from the beginning\n", l.c_str());
 
-    progress_board board(labels);
+    std::vector<double> priors;
+    for (const auto& sc : scenes) priors.push_back(gelmech_consolidate::estimated_steps(sc));
+    progress_board board(labels, priors, std::min<int>(jobs, static_cast<int>(scenes.size())));
     std::vector<protocol::study_run> runs(scenes.size());
     std::vector<std::string> errors(scenes.size());
     std::atomic<std::size_t> next{0};
@@ -210,14 +285,14 @@ int main(int argc, char** argv) {
         try {
           runs[k].label = labels[k];
           runs[k].work = work / labels[k];
+          board.start(k);
           runs[k].output = gelmech_consolidate::run(
-              scenes[k], runs[k].work, resume,
-              [&, k](const std::string& phase, double f, std::uint64_t) { board.update(k, f, phase); },
+              scenes[k], runs[k].work, resume, [&, k](const protocol::progress_info& p) { board.update(k, p); },
               stop_after > 0 ? stop_after : SIZE_MAX);
-          board.update(k, 1.0, "done", true);
+          board.finish(k, "done");
         } catch (const std::exception& e) {
           errors[k] = e.what();
-          board.update(k, 1.0, std::string("failed: ") + e.what(), true);
+          board.finish(k, std::string("failed: ") + e.what());
         }
       }
     };

@@ -23,4 +23,20 @@ inline gelmech::protocol::run_output run(const gelmech::protocol::scene& sc, con
   }
   return run_seed(sc, work, resume, progress, max_targets);
 }
+
+/// The protocol's estimate of a run's steps from its scene (for the ETA of runs not started yet).
+inline double estimated_steps(const gelmech::protocol::scene& sc) {
+  using namespace gelmech;
+  using drag = dem::drag<double>;
+  switch (sc.rolling) {
+    case protocol::rolling_model::seed:
+      return protocol::consolidation<protocol::consolidation_law<contact::seed_convention>, drag>::estimated_steps(sc);
+    case protocol::rolling_model::reff:
+      return protocol::consolidation<protocol::consolidation_law<contact::seed_reff_rolling_convention>,
+                                     drag>::estimated_steps(sc);
+    case protocol::rolling_model::none:
+      return protocol::consolidation<protocol::consolidation_law_no_rolling, drag>::estimated_steps(sc);
+  }
+  return 0;
+}
 }  // namespace gelmech_consolidate

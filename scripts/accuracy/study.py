@@ -71,7 +71,9 @@ def main():
     unknown = [n for n in wanted if n not in {v["name"] for v in variants}]
     if unknown:
         ap.error("unknown variant(s): " + ", ".join(unknown))
-    todo = [v for v in variants if (not wanted or v["name"] in wanted) and (not a.group or v["group"] == a.group)]
+    by_name = {v["name"]: v for v in variants}
+    todo = [by_name[n] for n in wanted] if wanted else variants  # in the order asked for
+    todo = [v for v in todo if not a.group or v["group"] == a.group]
     os.makedirs(a.out, exist_ok=True)
     failed = []
     for v in todo:

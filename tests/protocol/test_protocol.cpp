@@ -10,6 +10,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <gelmech/protocol.hpp>
 
@@ -262,6 +263,34 @@ TEST_CASE("protocol::consolidation: held states are in static equilibrium; a che
   const auto m1j = protocol::phi_measurement_from(nlohmann::json::parse(j.dump()));
   CHECK(protocol::to_json(m1j) == j);
   CHECK(m1j.loading.back().sigma_bottom == m1.loading.back().sigma_bottom);
+}
+
+TEST_CASE("protocol::consolidation: progress counts every step and estimates the rest") {
+  const scene s = tiny_scene();
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  std::vector<protocol::progress_info> seen;
+  run_t a(s, [&](const protocol::progress_info& p) { seen.push_back(p); });
+  const auto m0 = a.advance();
+  const std::size_t first = seen.size();
+  const auto m1 = a.advance();
+  REQUIRE(first > 2);
+  REQUIRE(seen.size() > first + 2);
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    CHECK(std::isfinite(seen[k].steps_remaining));
+    CHECK(seen[k].steps_remaining >= 0);
+    if (k > 0) CHECK(seen[k].steps_done >= seen[k - 1].steps_done);
+  }
+  // The second target's reports count the first target's steps (its recorded costs) plus their own.
+  CHECK(seen[first].steps_done > double(m0.costs.steps()));
+  CHECK(seen.back().steps_done <= double(m0.costs.steps() + m1.costs.steps()));
+  // The first compression's reports: done + left is the whole compression (exact), plus the tests' estimates.
+  const double dt = run_t::time_step(s);
+  const double compress0 = (s.initial_gap() - s.gap_at(s.phi_targets[0])) / 2 / (s.wall_speed() * dt);
+  CHECK(seen[0].phase.find("compress to phi 0.2") == 0);
+  CHECK(std::abs(double(m0.costs.compress.steps) - compress0) <= 1.0);
+  CHECK(run_t::estimated_steps(s) > compress0);
+  CHECK(seen[0].steps_done + seen[0].steps_remaining >= compress0);
 }
 
 TEST_CASE("protocol::consolidation: a state shows a modulus only if its stress rises by gel_stress") {

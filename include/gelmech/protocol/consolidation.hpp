@@ -30,6 +30,7 @@
 #include "gelmech/dem/system.hpp"
 #include "gelmech/protocol/build.hpp"
 #include "gelmech/protocol/scene.hpp"
+#include "gelmech/theory/critical_strain.hpp"
 
 namespace gelmech::protocol {
 
@@ -124,8 +125,23 @@ struct phi_measurement {
   target_costs costs;                   ///< what reaching and testing this target cost
 };
 
-/// Progress reports: the phase name, the fraction of the whole run done (0..1) and the step count.
-using progress_callback = std::function<void(const std::string& phase, double fraction, std::uint64_t step)>;
+/// A progress report of a run. Work is counted in steps (a probe's copy counts its own): steps_done so far (the
+/// targets done before a resume included, from their recorded costs) and an estimate of the steps that remain,
+/// from the protocol itself: the remaining compression exactly (travel / (V0 dt)), each remaining test as the mean
+/// of the tests of gelled targets done so far, or before there is one, as the protocol's increments, holds and
+/// probes up to the expected yield (docs/protocol.md, Progress). A caller turns steps into seconds with the run's
+/// measured step rate.
+struct progress_info {
+  std::string phase;            ///< e.g. "compress to phi 0.19", "test at phi 0.19, strain 0.004"
+  double steps_done = 0;
+  double steps_remaining = 0;   ///< estimate
+  std::uint64_t step = 0;       ///< the system's step count
+  double fraction() const noexcept {
+    const double t = steps_done + steps_remaining;
+    return t > 0 ? steps_done / t : 0.0;
+  }
+};
+using progress_callback = std::function<void(const progress_info&)>;
 
 // ---- the run ---------------------------------------------------------------------------------------------------
 
@@ -184,6 +200,26 @@ class consolidation {
   }
 
   const scene& parameters() const noexcept { return sc_; }
+
+  /// The run's time step: dt_fraction x the law's critical step for the scene's spheres (D = m = 1), the same limit
+  /// the system checks.
+  static double time_step(const scene& sc) {
+    const auto lim = contact::critical_time_step<Law>(Law::mix(law_params<Law>(sc)), {{0.5, 1.0}});
+    return sc.dt_fraction * lim.dt_critical;
+  }
+  /// The protocol's estimate of a whole run's steps from the scene alone (every compression exactly, every test
+  /// as prior_test_steps), for the progress of runs not started yet; a running one reports better
+  /// (progress_info).
+  static double estimated_steps(const scene& sc) {
+    sc.validate();
+    const double dt = time_step(sc);
+    double steps = 0, gap = sc.initial_gap();
+    for (double phi : sc.phi_targets) {
+      steps += compression_steps(sc, dt, gap, phi) + prior_test_steps(sc, dt);
+      gap = sc.gap_at(phi);
+    }
+    return steps;
+  }
   double dt() const noexcept { return dt_; }
   double side() const noexcept { return side_; }
   double wall_speed() const noexcept { return sc_.wall_speed(); }
@@ -231,6 +267,8 @@ class consolidation {
     }
     test(m);
     m.costs = costs_;
+    done_targets_.emplace_back(costs_, m.loading.size() > 3);
+    costs_ = target_costs{};
     ++next_;
     return m;
   }
@@ -244,8 +282,10 @@ class consolidation {
   std::vector<std::size_t> bottom_, top_;
   std::size_t bot0_ = 0, top0_ = 0;
   std::size_t next_ = 0;
-  double done_ = 0;  // progress fraction
   target_costs costs_;  // of the target in progress
+  // Progress bookkeeping: the costs of the targets done, with whether they were gelled (only gelled tests
+  // predict the later ones).
+  std::vector<std::pair<target_costs, bool>> done_targets_;
 
   // Adds the steps a system made and the wall time elapsed during its lifetime to a stage's cost.
   class stage_timer {
@@ -280,8 +320,7 @@ class consolidation {
     sc_.validate();
     side_ = sc_.box_side();
     box_ = scene_box(sc_);
-    const auto lim = contact::critical_time_step<Law>(Law::mix(law_params<Law>(sc_)), {{0.5, 1.0}});
-    dt_ = sc_.dt_fraction * lim.dt_critical;
+    dt_ = time_step(sc_);
   }
 
   std::unique_ptr<system_type> make_system(dem::particles<double> p) const {
@@ -306,9 +345,72 @@ class consolidation {
     top0_ = top_.front();
   }
 
-  void report(const std::string& phase) {
-    if (progress_) progress_(phase, done_, sys_->step_count());
+  // Steps of a target's test (relaxation, moves, holds, probes) from the protocol alone: the increments up to
+  // beyond_yield times the expected yield strain (0.55 e_c of Eq. 15: the measured ratio is 0.4-0.9,
+  // docs/reproduction.md), each about four windows of holding, and the probes every probe_every increments up to
+  // two past the yield (about min(6, amplitude / unload_increment) + 2 holds each), plus a relaxation.
+  double prior_test_steps() const { return prior_test_steps(sc_, dt_); }
+  static double prior_test_steps(const scene& sc, double dt) {
+    const double ec = theory::critical_strain(theory::particle_contact(1.0, sc.kt, sc.mu, sc.F0, 1.0));
+    const double de = sc.strain_increment;
+    const double max_inc = std::floor(sc.max_test_strain / de + 1e-9);
+    const double n_yield = std::ceil(0.55 * ec / de);
+    const double n_inc = std::max(3.0, std::min(max_inc, std::ceil(sc.beyond_yield * n_yield)));
+    const double hold = 4.0 * sc.equilibrium_window;
+    const double v = sc.increment_speed > 0 ? sc.increment_speed : sc.wall_speed();
+    const double move = std::max(1.0, de * sc.gap_at(sc.max_phi()) / 2 / (v * dt));
+    double probes = 0;
+    if (sc.probe_every > 0)
+      for (double k = sc.probe_every; k <= std::min(n_inc, n_yield + 2.0 * sc.probe_every); k += sc.probe_every)
+        probes += (std::min(6.0, k * de / sc.unload_increment) + 2) * (hold + move);
+    return 2000.0 + n_inc * (move + hold) + probes;
   }
+  // The test of target phi: the protocol's estimate, or, once a gelled target was tested, that test's steps scaled
+  // by (phi_tested / phi)^4 (holds relax about as fast as the modulus grows, E ~ phi^4), but not below the
+  // protocol's estimate (holds cannot end before their windows).
+  double test_estimate(double phi) const {
+    const double prior = prior_test_steps();
+    for (std::size_t k = done_targets_.size(); k-- > 0;)
+      if (done_targets_[k].second) {
+        const auto& c = done_targets_[k].first;
+        const double steps = double(c.relax.steps + c.moves.steps + c.holds.steps + c.probes.steps);
+        return std::max(prior, steps * std::pow(sc_.phi_targets[k] / phi, 4));
+      }
+    return prior;
+  }
+  // Compression steps from the gap H to the target phi at V0 (both walls move: travel (H - H_target) / 2).
+  double compression_steps(double gap_from, double phi) const { return compression_steps(sc_, dt_, gap_from, phi); }
+  static double compression_steps(const scene& sc, double dt, double gap_from, double phi) {
+    const double h = sc.gap_at(phi);
+    return gap_from > h ? (gap_from - h) / 2 / (sc.wall_speed() * dt) : 0.0;
+  }
+
+  // stage_done / stage_left: steps done and (estimated) left of the stage in progress, beyond what costs_ holds
+  // already; test_ahead: the target's test is still to come (its estimate is added).
+  void report(const std::string& phase, double stage_done, double stage_left, bool test_ahead) {
+    if (!progress_) return;
+    progress_info p;
+    p.phase = phase;
+    p.step = sys_->step_count();
+    double done = 0;
+    for (const auto& t : done_targets_) done += double(t.first.steps());
+    p.steps_done = done + double(costs_.steps()) + stage_done;
+    const auto& targets = sc_.phi_targets;
+    double left = stage_left + (test_ahead ? test_estimate(targets[next_]) : 0.0);
+    double gap = sc_.gap_at(targets[next_]);
+    for (std::size_t k = next_ + 1; k < targets.size(); ++k) {
+      left += compression_steps(gap, targets[k]) + test_estimate(targets[k]);
+      gap = sc_.gap_at(targets[k]);
+    }
+    p.steps_remaining = left;
+    progress_(p);
+  }
+
+ public:
+  /// Tells the progress estimate about a target done before this object existed (a resumed run).
+  void note_done(const target_costs& c, bool gelled) { done_targets_.emplace_back(c, gelled); }
+
+ private:
 
   // Compression stresses of the two walls [k_n / D]: positive when the network pushes the walls apart.
   std::pair<double, double> wall_stresses() const { return wall_stresses(*sys_); }
@@ -346,13 +448,11 @@ class consolidation {
     const double travel = (h_start - h_target) / 2;
     const auto nsteps = static_cast<std::uint64_t>(std::ceil(travel / (v0 * dt_)));
     set_wall_speed(travel / (double(nsteps) * dt_));  // lands exactly on the target gap
-    const double share = 0.35 / double(sc_.phi_targets.size());
-    const double start = done_;
     const std::uint64_t chunk = std::max<std::uint64_t>(1, nsteps / 50);
     for (std::uint64_t k = 0; k < nsteps; k += chunk) {
       sys_->run(std::min(chunk, nsteps - k));
-      done_ = start + share * double(std::min(k + chunk, nsteps)) / double(nsteps);
-      report("compress to phi " + short_number(target));
+      const double d = double(std::min(k + chunk, nsteps));
+      report("compress to phi " + short_number(target), d, double(nsteps) - d, true);
     }
     set_wall_speed(0);
   }
@@ -392,7 +492,8 @@ class consolidation {
     set_wall_speed(0);
     m.relax_steps = steps;
     m.relaxed = ok;
-    report("relax at phi " + short_number(m.phi_target));
+    report("relax at phi " + short_number(m.phi_target), double(steps),
+           std::max(0.0, test_estimate(m.phi_target) - double(steps)), false);
   }
 
   // Holds the walls fixed until static equilibrium: every window steps, |s_top - s_bottom| <= rtol |s| + atol
@@ -477,8 +578,6 @@ class consolidation {
     set_test_conditions(true);
     const double h_ref = gap();
     const double de = sc_.strain_increment;
-    const double share = 0.65 / double(sc_.phi_targets.size());
-    const double start = done_;
     const auto max_inc = static_cast<int>(std::floor(sc_.max_test_strain / de + 1e-9));
     {
       const stage_timer t(costs_.holds, *sys_);
@@ -511,9 +610,9 @@ class consolidation {
         const bool first = m.probes.empty() || !std::isfinite(m.probes.front().residual_strain);
         m.probes.push_back(decompress(h_ref, strain, first ? e0 : m.probes.front().residual_strain, first));
       }
-      done_ = start + share * double(k) / double(max_inc);
-      report("test at phi " + short_number(m.phi_target) + ", strain " +
-             short_number(strain));
+      const double tested = double(costs_.relax.steps + costs_.moves.steps + costs_.holds.steps + costs_.probes.steps);
+      report("test at phi " + short_number(m.phi_target) + ", strain " + short_number(strain), 0.0,
+             std::max(0.0, test_estimate(m.phi_target) - tested), false);
       // Past the offset yield by the factor beyond_yield: the curve fell below the offset line E (e - offset)
       // at some strain e_y and the strain reached beyond_yield e_y.
       if (k > 3 && modulus > 0) {
@@ -526,7 +625,6 @@ class consolidation {
         if (ey > 0 && strain >= sc_.beyond_yield * ey) break;
       }
     }
-    done_ = start + share;
   }
 
   // A copy of the loaded network unloads in steps until its stress falls to zero.

@@ -59,6 +59,7 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
           read_measurement_file(work / detail::phi_file(k), k, id, saved.measurement_checksums[k]));
     checksums = std::move(saved.measurement_checksums);
     c = std::make_unique<C>(sc, saved.state, progress);
+    for (const auto& m : out.measurements) c->note_done(m.costs, m.loading.size() > 3);
     out.resumed_at = saved.state.next_target;
   } else {
     c = std::make_unique<C>(sc, progress);
