@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../common/program.hpp"
 #include <gelmech/contact.hpp>
+#include <gelmech/core/version.hpp>
 #include <gelmech/dem.hpp>
 
 int main(int argc, char** argv) {
@@ -21,7 +23,13 @@ int main(int argc, char** argv) {
   app.add_option("--offset", offset, "impact parameter [D]")->capture_default_str();
   app.add_option("--spin", spin, "initial spin of sphere 1 about z [1/t]")->capture_default_str();
   app.add_option("--dt", dt, "time step [t] (default: 1/100 of the contact time)");
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", std::string("gelmech-collision ") + gelmech::version_string);
+  app.footer("Exit codes: 0 done; 1 bad input; 2 bad command line.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? gelmech_programs::exit_ok : gelmech_programs::exit_usage;
+  }
   try {
     using L = contact::seed_law<double>;
     const L::params lp{{1.0}, {F0}, {gamma_n, 0.0}, {1.0, mu}, {mu_r}};

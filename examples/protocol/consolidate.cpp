@@ -25,6 +25,7 @@
 #endif
 
 #include <gelmech/io/owned_directory.hpp>
+#include <gelmech/protocol/build.hpp>
 #include <gelmech/protocol/evaluate.hpp>
 #include <gelmech/protocol/report.hpp>
 #include <gelmech/protocol/scene.hpp>
@@ -193,6 +194,7 @@ int main(int argc, char** argv) {
   app.add_option("--stop-after", stop_after,
                  "stop each run after this many target phis, keeping <out>.work/ for --resume (0: run to the end)")
       ->check(non_negative_integer());
+  app.set_version_flag("--version", std::string("gelmech-consolidate ") + gelmech::version_string);
   app.footer("Exit codes: 0 done; 1 bad input or a failed run; 2 bad command line; 3 stopped early (--stop-after);\n"
              "4 results written but the figure script failed.");
   try {
@@ -239,6 +241,21 @@ int main(int argc, char** argv) {
         scenes.push_back(sc);
         labels.push_back("F0_" + exact(F0) + "_seed_" + std::to_string(sc.seed));
       }
+    // A scene too large for this machine is refused before any allocation (a bare std::bad_alloc says nothing).
+#if defined(__linux__)
+    {
+      const double phys = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+      const double need = protocol::estimated_memory_bytes(base) * double(std::min<std::size_t>(
+                                                                      std::size_t(jobs), scenes.size()));
+      if (phys > 0 && need > phys) {
+        char why[200];
+        std::snprintf(why, sizeof why, "needs about %.3g GiB for %zu run(s) at a time (4 KiB per particle), this "
+                      "machine has %.3g GiB", need / 1073741824.0, std::min<std::size_t>(std::size_t(jobs),
+                      scenes.size()), phys / 1073741824.0);
+        throw_invalid_argument("gelmech-consolidate", "n", base.n, why);
+      }
+    }
+#endif
     if (print_scene) {
       std::printf("%s\n", protocol::to_json(scenes.front()).dump(2).c_str());
       return exit_ok;

@@ -97,6 +97,19 @@ grep -q "n = 100.7 must be an integer" err.log || fail "n=100.7: $(cat err.log)"
 expect_rc 2 "a negative --stop-after" "$exe" --stop-after -1 --print-scene
 grep -q "must be an integer >= 0, got -1" err.log || fail "--stop-after -1: $(cat err.log)"
 expect_rc 2 "an unknown option" "$exe" --no-such-option
+expect_rc 2 "--stop-after 1.5" "$exe" --stop-after 1.5 --print-scene
+
+# 8. Unreasonable derived counts and sizes are refused before the run, naming the inputs they follow from.
+expect_rc 1 "V0 = 1e-12" "$exe" --set V0=1e-12 --F0 0.005 --no-figures --out slow
+grep -q "steps exceed max_run_steps = 1e+10: they follow from the wall speed V0 = 1e-12 D/t" err.log ||
+  fail "V0=1e-12: $(cat err.log)"
+expect_rc 1 "dt_fraction = 1e-300" "$exe" --set dt_fraction=1e-300 --F0 0.005 --no-figures --out slow
+grep -q "dt_fraction = 1e-300" err.log || fail "dt_fraction: $(cat err.log)"
+[ ! -e slow ] || fail "a refused run wrote its results folder"
+expect_rc 1 "n = 1e9" "$exe" --set n=1000000000 --F0 0.005 --no-figures --out huge
+grep -q "n = 1000000000 needs about .* GiB" err.log || fail "n=1e9: $(cat err.log)"
+expect_rc 0 "--version" "$exe" --version
+grep -q "^gelmech-consolidate [0-9]*\.[0-9]*\.[0-9]*" out.log || fail "--version: $(cat out.log)"
 expect_rc 0 "--help" "$exe" --help
 grep -q "Exit codes:" out.log || fail "--help does not list the exit codes"
 echo "all safety checks passed"

@@ -9,7 +9,7 @@ if(GELMECH_BUILD_TESTS)
   add_test(NAME theory/example_defaults
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gelmech-theory> -DEXPECT_RC=0 "-DEXPECT=e_c" -P ${smoke})
   add_test(NAME theory/example_bad_value
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gelmech-theory> "-DARGS=--mu;-0.5" -DEXPECT_RC=2
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gelmech-theory> "-DARGS=--mu;-0.5" -DEXPECT_RC=1
                    "-DEXPECT=--mu = -0.5 must be finite and >= 0" -P ${smoke})
   add_test(NAME theory/example_bad_list
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gelmech-theory> "-DARGS=--F0;0.005,abc" -DEXPECT_RC=2
@@ -18,6 +18,9 @@ if(GELMECH_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gelmech-theory>
                    "-DARGS=--F0;0.005,0.025;--out;${CMAKE_CURRENT_BINARY_DIR}/smoke_out" -DEXPECT_RC=0
                    "-DEXPECT=wrote" "-DFILES=${CMAKE_CURRENT_BINARY_DIR}/smoke_out/yield_stress.csv" -P ${smoke})
+  add_test(NAME theory/example_version
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gelmech-theory> "-DARGS=--version" -DEXPECT_RC=0
+                   "-DEXPECT=gelmech-theory ${PROJECT_VERSION}" -P ${smoke})
   set_tests_properties(theory/example_defaults theory/example_bad_value theory/example_bad_list
-                       theory/example_csv_out PROPERTIES LABELS theory TIMEOUT 60)
+                       theory/example_csv_out theory/example_version PROPERTIES LABELS theory TIMEOUT 60)
 endif()

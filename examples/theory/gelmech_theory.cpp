@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/program.hpp"
 #include "gelmech/core/version.hpp"
 #include "gelmech/theory.hpp"
 
@@ -38,11 +39,11 @@ struct options {
   std::string out;
 };
 
-/// "gelmech-theory: --mu = -0.5 must be finite and >= 0" on stderr, exit code 2.
+/// "gelmech-theory: --mu = -0.5 must be finite and >= 0" on stderr, exit code 1 (bad input).
 [[noreturn]] void bad(const std::string& option, double value, const std::string& requirement) {
   std::cerr << "gelmech-theory: " << option << " = " << gelmech::detail::format_value(value) << " " << requirement
             << "\n";
-  std::exit(2);
+  std::exit(gelmech_programs::exit_error);
 }
 void positive(const char* option, double v) {
   if (!(v > 0) || !std::isfinite(v)) bad(option, v, "must be finite and > 0");
@@ -263,13 +264,15 @@ int main(int argc, char** argv) {
   app.add_option("--phi-max", o.phi_max, "largest volume fraction of the P_Y table")->capture_default_str();
   app.add_option("--phi-points", o.phi_points, "number of volume fractions")->capture_default_str();
   app.add_option("--tolerance", o.tolerance, "relative tolerance of the quadrature check")->capture_default_str();
+  app.set_version_flag("--version", std::string("gelmech-theory ") + gelmech::version_string);
+  app.footer("Exit codes: 0 done; 1 bad input; 2 bad command line.");
   app.add_flag("--csv", o.csv, "print CSV instead of readable tables");
   app.add_option("--out", o.out, "write one CSV file per table into this directory");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    return rc == 0 ? gelmech_programs::exit_ok : gelmech_programs::exit_usage;
   }
   check(o);
   try {
@@ -291,10 +294,10 @@ int main(int argc, char** argv) {
     }
   } catch (const gelmech::invalid_argument& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return gelmech_programs::exit_error;
   } catch (const std::exception& e) {
     std::cerr << "gelmech-theory: " << e.what() << "\n";
-    return 1;
+    return gelmech_programs::exit_error;
   }
-  return 0;
+  return gelmech_programs::exit_ok;
 }

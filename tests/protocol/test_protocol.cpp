@@ -10,6 +10,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gelmech/protocol.hpp>
@@ -291,6 +292,52 @@ TEST_CASE("protocol::consolidation: progress counts every step and estimates the
   CHECK(std::abs(double(m0.costs.compress.steps) - compress0) <= 1.0);
   CHECK(run_t::estimated_steps(s) > compress0);
   CHECK(seen[0].steps_done + seen[0].steps_remaining >= compress0);
+}
+
+TEST_CASE("protocol::consolidation: FIRE holds reach a static state the damped holds only approach") {
+  // An independent check of static equilibrium (the code tests wall stresses; this looks at every free particle's
+  // residual force): after the same loading, measured rms residual 2.8e-7 (damped) against 1.0e-8 (FIRE), the largest
+  // 1.6e-6 against 8.8e-8, with the same wall stress to 2e-4 relative.
+  auto run = [](const char* method) {
+    scene s = tiny_scene();
+    s.phi_targets = {0.26};
+    s.probe_every = 0;
+    s.hold_method = method;
+    using law = protocol::consolidation_law<contact::seed_convention>;
+    protocol::consolidation<law, dem::langevin<double>> c(s);
+    const auto m = c.advance();
+    const auto& p = c.system().state();
+    double f2 = 0, fmax = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.mode[i] == dem::motion::free) {
+        double a = 0;
+        for (int k = 0; k < 3; ++k) a += p.f[3 * i + k] * p.f[3 * i + k];
+        f2 += a;
+        fmax = std::max(fmax, std::sqrt(a));
+        ++n;
+      }
+    std::size_t steps = 0;
+    bool converged = true;
+    for (const auto& q : m.loading) {
+      steps += q.hold_steps;
+      converged = converged && q.converged;
+    }
+    return std::make_tuple(std::sqrt(f2 / n), fmax, m.loading.back().sigma(), steps, converged);
+  };
+  const auto [rms_d, max_d, sigma_d, steps_d, conv_d] = run("damped");
+  const auto [rms_f, max_f, sigma_f, steps_f, conv_f] = run("fire");
+  CHECK(conv_d);
+  CHECK(conv_f);
+  CHECK(rms_f < 0.2 * rms_d);
+  CHECK(max_f < 1e-3 * tiny_scene().F0);
+  CHECK(steps_f <= steps_d);
+  CHECK(std::abs(sigma_f - sigma_d) <= 1e-2 * std::abs(sigma_d));
+  CHECK(sigma_d > 0);
+  // Bad values are refused.
+  scene bad = tiny_scene();
+  bad.hold_method = "newton";
+  CHECK(error_of([&] { bad.validate(); }).find("hold_method = newton must be damped or fire") != std::string::npos);
 }
 
 TEST_CASE("protocol::consolidation: a state shows a modulus only if its stress rises by gel_stress") {

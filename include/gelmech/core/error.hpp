@@ -2,11 +2,13 @@
 // Messages name the function, the parameter and its value: "gelmech::contact::hooke: k_n = -1 must be > 0".
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <type_traits>
 
 namespace gelmech {
@@ -30,6 +32,13 @@ template <class T>
 std::string format_value(const T& value) {
   std::ostringstream os;
   if constexpr (std::is_floating_point_v<T>) {
+#if defined(__cpp_lib_to_chars) && __cpp_lib_to_chars >= 201611L
+    // std::to_chars: the shortest text that reads back exactly, in fixed or scientific form, whichever is
+    // shorter ("10", not "1e+01"; "1e-300").
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, value);
+    if (r.ec == std::errc()) return std::string(buf, r.ptr);
+#endif
     os.precision(std::numeric_limits<T>::max_digits10);
     os << value;
     std::string s = os.str();

@@ -28,6 +28,17 @@ struct initial_configuration {
   std::size_t wall_particles = 0;  ///< per wall
 };
 
+/// Particles of the scene: n free ones and two wall layers of floor(L)^2 each.
+inline double total_particles(const scene& sc) {
+  const double nw = std::floor(sc.box_side() + 1e-9);
+  return double(sc.n) + 2 * nw * nw;
+}
+
+/// What a run of the scene holds in memory at its peak, roughly [bytes]: about 4 KiB per particle (measured
+/// 3 KiB per particle at phi = 0.3 from the peak resident sizes of runs with n = 1000 and 4000: the state, the
+/// neighbour list with histories, the copy a decompression probe runs on, the measurements kept per target).
+inline double estimated_memory_bytes(const scene& sc) { return 4096.0 * total_particles(sc); }
+
 /// The scene's box: periodic [0, L)^2, bounded along z one diameter beyond the walls' centre planes 0 and H0.
 inline dem::box<double> scene_box(const scene& sc) {
   dem::box<double> b;

@@ -212,7 +212,9 @@ class consolidation {
   /// (progress_info).
   static double estimated_steps(const scene& sc) {
     sc.validate();
-    const double dt = time_step(sc);
+    return estimated_steps(sc, time_step(sc));
+  }
+  static double estimated_steps(const scene& sc, double dt) {
     double steps = 0, gap = sc.initial_gap();
     for (double phi : sc.phi_targets) {
       steps += compression_steps(sc, dt, gap, phi) + prior_test_steps(sc, dt);
@@ -321,6 +323,25 @@ class consolidation {
     side_ = sc_.box_side();
     box_ = scene_box(sc_);
     dt_ = time_step(sc_);
+    check_run_length(sc_, dt_);
+  }
+
+  // A scene whose run would take more than max_run_steps steps (V0 = 1e-12, dt_fraction = 1e-300, kt = 1e300 ...)
+  // is refused before it starts, naming the inputs the count follows from.
+  static void check_run_length(const scene& sc, double dt) {
+    const double steps = estimated_steps(sc, dt);
+    if (steps <= sc.max_run_steps) return;
+    using gelmech::detail::format_value;
+    const double crit = dt / sc.dt_fraction;
+    const std::string why =
+        "steps exceed max_run_steps = " + format_value(sc.max_run_steps) + ": they follow from the wall speed V0 = " +
+        format_value(sc.wall_speed()) + " D/t (" +
+        (sc.V0 > 0 ? std::string("the scene's V0") : "from gilabert_margin = " + format_value(sc.gilabert_margin)) +
+        (sc.increment_speed > 0 ? ", increment_speed = " + format_value(sc.increment_speed) : std::string()) +
+        ") and the time step dt = " + format_value(dt) + " t (dt_fraction = " + format_value(sc.dt_fraction) +
+        " x the law's critical step " + format_value(crit) + " t, which kt = " + format_value(sc.kt) +
+        " and restitution = " + format_value(sc.restitution) + " set)";
+    throw_invalid_argument("gelmech::protocol::consolidation", "the run's estimated step count", steps, why.c_str());
   }
 
   std::unique_ptr<system_type> make_system(dem::particles<double> p) const {
@@ -498,13 +519,64 @@ class consolidation {
 
   // Holds the walls fixed until static equilibrium: every window steps, |s_top - s_bottom| <= rtol |s| + atol
   // and the mean stress changed by <= rtol |s| + atol over the window.
+  // hold_method "fire": the free particles relax by FIRE (Bitzek et al., PRL 97, 170201, 2006) at the run's fixed
+  // time step instead of under the solvent drag: after each step's forces, P = sum F.v + T.omega; while P > 0 the
+  // velocities turn towards the forces, v <- (1 - a) v + a |v| F/|F| (and likewise the spins with the torques),
+  // a shrinking by 0.99 per step after 5 steps downhill; when P <= 0 every velocity and spin is zeroed and a = 0.1.
+  // Contact histories follow the motion as in any step, so the state reached is a static state of the same law;
+  // the accuracy study compares it with the damped one (docs/accuracy.md).
+  struct fire_mixer {
+    double alpha = 0.1;
+    int downhill = 0;
+    void operator()(system_type& s) {
+      auto& p = s.state_mut();
+      const std::size_t n = p.size();
+      double P = 0, vv = 0, ff = 0, ww = 0, tt = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (p.mode[i] != dem::motion::free) continue;
+        for (int k = 0; k < 3; ++k) {
+          const double v = p.v[3 * i + k], f = p.f[3 * i + k], w = p.omega[3 * i + k], t = p.torque[3 * i + k];
+          P += f * v + t * w;
+          vv += v * v;
+          ff += f * f;
+          ww += w * w;
+          tt += t * t;
+        }
+      }
+      if (P > 0) {
+        const double cv = ff > 0 ? alpha * std::sqrt(vv / ff) : 0.0, cw = tt > 0 ? alpha * std::sqrt(ww / tt) : 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (p.mode[i] != dem::motion::free) continue;
+          for (int k = 0; k < 3; ++k) {
+            p.v[3 * i + k] = (1 - alpha) * p.v[3 * i + k] + cv * p.f[3 * i + k];
+            p.omega[3 * i + k] = (1 - alpha) * p.omega[3 * i + k] + cw * p.torque[3 * i + k];
+          }
+        }
+        if (++downhill > 5) alpha *= 0.99;
+      } else {
+        for (std::size_t i = 0; i < n; ++i) {
+          if (p.mode[i] != dem::motion::free) continue;
+          for (int k = 0; k < 3; ++k) p.v[3 * i + k] = p.omega[3 * i + k] = 0;
+        }
+        alpha = 0.1;
+        downhill = 0;
+      }
+    }
+  };
+
   stress_point hold(system_type& s, double strain) const {
     stress_point p;
     p.strain = strain;
     const auto window = static_cast<std::uint64_t>(sc_.equilibrium_window);
     double last = std::numeric_limits<double>::quiet_NaN();
+    const bool fire = sc_.hold_method == "fire";
+    fire_mixer mixer;
+    if (fire) s.thermostat().set_damp(1e12);  // no solvent drag: FIRE does the damping
     while (p.hold_steps < static_cast<std::uint64_t>(sc_.max_hold_steps)) {
-      s.run(window);
+      if (fire)
+        s.run(window, mixer);
+      else
+        s.run(window);
       p.hold_steps += window;
       const auto [top, bot] = wall_stresses(s);
       const double mean = 0.5 * (top + bot);
@@ -516,6 +588,13 @@ class consolidation {
         break;
       }
       last = mean;
+    }
+    if (fire) {  // the next stage moves the walls under the test drag again, from rest
+      s.thermostat().set_damp(sc_.test_damp);
+      auto& q = s.state_mut();
+      for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.mode[i] == dem::motion::free)
+          for (int k = 0; k < 3; ++k) q.v[3 * i + k] = q.omega[3 * i + k] = 0;
     }
     return p;
   }

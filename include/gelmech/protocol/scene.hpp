@@ -66,8 +66,10 @@ struct scene {
   double equilibrium_atol = 1e-7;  ///< ... [k_n / D], and the same bound on the change over one window
   int equilibrium_window = 200;    ///< steps between equilibrium checks
   int max_hold_steps = 20000;      ///< a hold ends here even if not converged (recorded as such)
+  std::string hold_method = "damped";  ///< how a hold relaxes: "damped" (solvent drag test_damp) or "fire" (FIRE)
   double relax_stress = 1e-6;      ///< free-wall relaxation ends when |sigma| of both walls is below this [k_n / D]
   int max_relax_steps = 40000;     ///< ... or after this many steps
+  double max_run_steps = 1e10;     ///< refuse a scene whose run would take more steps (a mistyped V0, dt_fraction)
   double gel_stress = 1e-6;        ///< a stress rise below this over two increments: no finite modulus (not gelled)
   double wall_damp = 5;            ///< free walls: drag time of the wall layers [t] (near critical: no overshoot)
   // ---- run ----
@@ -142,6 +144,12 @@ struct scene {
       throw_invalid_argument(where, "max_hold_steps", max_hold_steps, "must be >= equilibrium_window");
     require_positive(where, "relax_stress", relax_stress);
     if (max_relax_steps < 0) throw_invalid_argument(where, "max_relax_steps", max_relax_steps, "must be >= 0");
+    require_positive(where, "max_run_steps", max_run_steps);
+    if (hold_method != "damped" && hold_method != "fire")
+      throw_invalid_argument(where, "hold_method", hold_method.c_str(), "must be damped or fire");
+    if (hold_method == "fire" && brownian_in_tests)
+      throw_invalid_argument(where, "hold_method", hold_method.c_str(),
+                             "needs brownian_in_tests = false (FIRE minimises; noise has no minimum)");
     require_positive(where, "wall_damp", wall_damp);
     require_nonnegative(where, "gel_stress", gel_stress);
     if (threads < 0 || threads > 1024) throw_invalid_argument(where, "threads", threads, "must lie in [0, 1024]");
@@ -188,7 +196,7 @@ inline rolling_model rolling_model_from(const std::string& s) {
   X(langevin_damp) X(gilabert_margin) X(V0) X(dt_fraction) X(skin) X(phi_targets) X(strain_increment)          \
   X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment) X(recovery_tolerance)        \
   X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
-  X(equilibrium_window) X(max_hold_steps) X(relax_stress) X(max_relax_steps) X(gel_stress) X(wall_damp) X(seed)    \
+  X(equilibrium_window) X(max_hold_steps) X(hold_method) X(relax_stress) X(max_relax_steps) X(max_run_steps) X(gel_stress) X(wall_damp) X(seed)    \
   X(threads) X(snapshot) X(name)
 
 inline nlohmann::json to_json(const scene& s) {
