@@ -23,3 +23,12 @@ set_tests_properties(examples/consolidate_resume PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME examples/consolidate_safety
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/safety_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/safety)
 set_tests_properties(examples/consolidate_safety PROPERTIES PASS_REGULAR_EXPRESSION "all safety checks passed" TIMEOUT 600)
+
+# The accuracy study's test-stage comparison on identical states (docs/accuracy.md).
+add_executable(gelmech-test-knobs test_knobs.cpp)
+target_link_libraries(gelmech-test-knobs PRIVATE gelmech::protocol CLI11::CLI11 Threads::Threads)
+add_test(NAME examples/test_knobs_tiny
+  COMMAND gelmech-test-knobs --variants ${PROJECT_SOURCE_DIR}/scripts/accuracy/test_knobs.json --F0 0.025 --seeds 1
+          --set n=200 --set "phi_targets=[0.2,0.26]" --set max_test_strain=0.006 --set probe_every=2
+          --out ${CMAKE_CURRENT_BINARY_DIR}/test_knobs_tiny)
+set_tests_properties(examples/test_knobs_tiny PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*tests.csv" TIMEOUT 300)

@@ -148,26 +148,45 @@ def fmt_pct(x):
     return "–" if x is None else "%+.1f" % (100 * x)
 
 
+# Two-sided 95 % quantiles of Student's t for n - 1 = 1 ... 10 degrees of freedom (paired differences of n seeds).
+T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228}
+
+
 def summarize(rows):
-    """Per quantity: the largest |mean rel diff| over states, and how many states differ by > 2 se."""
+    """Per quantity, over the states (F0, phi) where both runs have values:
+    rms: root mean square of the mean paired differences d_s; noise: root mean square of their standard errors
+    se_s (what chaos alone makes them); systematic: sqrt(max(0, rms^2 - noise^2)), the knob's own error;
+    bias: the mean of d_s (a shift of one sign); significant: states with |d_s| > t_95(n - 1) se_s;
+    max_abs: the largest |d_s|; median_scatter: the reference's seed-to-seed scatter (median over states)."""
     out = {}
     for r in rows:
         q = r["quantity"]
-        o = out.setdefault(q, {"max_abs": 0.0, "worst": None, "significant": 0, "states": 0, "scatter": []})
+        o = out.setdefault(q, {"d": [], "se": [], "max_abs": 0.0, "worst": None, "significant": 0, "scatter": []})
         d = r.get("rel_diff", r.get("abs_diff"))
         se = r.get("rel_diff_se", r.get("abs_diff_se"))
-        o["states"] += 1
-        if d is not None and abs(d) > o["max_abs"]:
+        if d is None:
+            continue
+        o["d"].append(d)
+        if se is not None:
+            o["se"].append(se)
+            if abs(d) > T95.get(r["n"] - 1, 2.0) * se:
+                o["significant"] += 1
+        if abs(d) > o["max_abs"]:
             o["max_abs"] = abs(d)
             o["worst"] = r
-        if d is not None and se is not None and abs(d) > 2 * se:
-            o["significant"] += 1
-        s = r.get("scatter", r.get("scatter_abs"))
-        if s is not None:
-            o["scatter"].append(s)
+        sc = r.get("scatter", r.get("scatter_abs"))
+        if sc is not None:
+            o["scatter"].append(sc)
     for o in out.values():
+        n = len(o["d"])
+        o["states"] = n
+        o["rms"] = math.sqrt(sum(x * x for x in o["d"]) / n) if n else None
+        o["noise"] = math.sqrt(sum(x * x for x in o["se"]) / len(o["se"])) if o["se"] else None
+        o["systematic"] = (math.sqrt(max(0.0, o["rms"] ** 2 - o["noise"] ** 2))
+                           if o["rms"] is not None and o["noise"] is not None else o["rms"])
+        o["bias"] = sum(o["d"]) / n if n else None
         o["median_scatter"] = sorted(o["scatter"])[len(o["scatter"]) // 2] if o["scatter"] else None
-        del o["scatter"]
+        del o["scatter"], o["d"], o["se"]
     return out
 
 
@@ -187,7 +206,7 @@ def plots(out_dir, variants, summaries, costs, reference):
             s = summaries[v].get(name)
             if s is None or costs[v]["seconds_per_run"] <= 0:
                 continue
-            err = s["max_abs"] * (1 if name.startswith("b_") else 100)
+            err = (s["systematic"] or 0.0) * (1 if name.startswith("b_") else 100)
             grp = variants[v].get("group", "")
             marker = {"reference": "*", "convergence": "s", "physics": "^", "scale": "D"}.get(grp, "o")
             ax.scatter(costs[v]["seconds_per_run"], max(err, 1e-3), marker=marker, s=36, zorder=3)
@@ -202,8 +221,8 @@ def plots(out_dir, variants, summaries, costs, reference):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("wall time per run [s] (one core, 2 runs in parallel on 2 cores)")
-        ax.set_ylabel(("largest |error| of %s [absolute]" if name.startswith("b_") else
-                       "largest |error| of %s over states [%%]") % name)
+        ax.set_ylabel(("systematic error of %s [absolute]" if name.startswith("b_") else
+                       "systematic error of %s, rms over states [%%]") % name)
         ax.set_title("%s: error against cost (reference: %s)" % (name, reference), fontsize=9)
         ax.grid(True, which="both", lw=0.3, alpha=0.5)
         path = os.path.join(out_dir, "pareto_%s.png" % name)
@@ -232,6 +251,9 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--reference", default="accurate")
     ap.add_argument("--spec", default=os.path.join(HERE, "variants.json"))
+    ap.add_argument("--noise", default="skin_0.15,skin_0.6",
+                    help="variants whose only effect is round-off (the neighbour skin changes the summation order, not "
+                         "the physics): their differences from the reference are chaos alone, the noise floor")
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args()
     with open(a.spec, encoding="utf-8") as f:
@@ -255,6 +277,19 @@ def main():
         all_rows += rows
         summaries[n] = summarize(rows)
         flips[n] = fl
+    # The noise floor: per quantity, the rms over states of the round-off-only variants' differences.
+    noise_names = [n for n in a.noise.split(",") if n in summaries]
+    floor = {}
+    for q in [x for x, _ in QUANTITIES] + [x for x, _ in EXPONENTS]:
+        vals = [summaries[n][q]["rms"] for n in noise_names if q in summaries[n] and summaries[n][q]["rms"] is not None]
+        floor[q] = math.sqrt(sum(v * v for v in vals) / len(vals)) if vals else None
+    for n, sm in summaries.items():
+        for q, o in sm.items():
+            fl = floor.get(q)
+            o["noise_floor"] = fl
+            o["above_floor"] = (o["rms"] / fl) if fl and o["rms"] is not None else None
+            o["systematic_vs_floor"] = (math.sqrt(max(0.0, o["rms"] ** 2 - fl ** 2))
+                                        if fl is not None and o["rms"] is not None else None)
     # Machine-readable results.
     cols = ["variant", "F0", "phi_target", "quantity", "n", "reference", "variant_mean", "rel_diff", "rel_diff_se",
             "scatter", "abs_diff", "abs_diff_se", "scatter_abs"]
@@ -272,7 +307,8 @@ def main():
             w.writerow([n, groups[n].get("group", ""), c["runs"], c["steps_per_run"], c["seconds_per_run"],
                         c["particles"], c["us_per_particle_step"], c["study_wall_seconds"]])
     with open(os.path.join(a.out, "summary.json"), "w", encoding="utf-8") as f:
-        json.dump({"reference": a.reference, "variants": {n: groups[n] for n in present}, "costs": costs,
+        json.dump({"reference": a.reference, "noise_variants": noise_names, "noise_floor": floor,
+                   "variants": {n: groups[n] for n in present}, "costs": costs,
                    "summaries": summaries, "classification_changes": flips}, f, indent=1, default=str)
     figs = [] if a.no_plots else plots(a.out, {n: groups[n] for n in summaries}, summaries, costs, a.reference)
     # Markdown.
@@ -292,17 +328,26 @@ def main():
             if o is None:
                 cells.append("–")
                 continue
-            star = "*" if o["significant"] else ""
-            cells.append(("%.2f" % o["max_abs"] if q.startswith("b_") else "%.1f %%" % (100 * o["max_abs"])) + star)
+            scale = 1 if q.startswith("b_") else 100
+            cell = ("%.2f" if q.startswith("b_") else "%.1f") % (scale * o["rms"])
+            if o["above_floor"] is not None and n not in noise_names:
+                cell += " (%.1f)" % o["above_floor"]
+            cells.append(cell)
         c = costs[n]
         lines.append("| %s | %s | %.3g | %.0f | %.2f | %s | %d |" % (
             n, groups[n].get("group", ""), c["steps_per_run"], c["seconds_per_run"],
             c["seconds_per_run"] / rc["seconds_per_run"], " | ".join(cells), len(flips[n])))
-    scat = ["| seed scatter (reference, median over states) | | | | | " + " | ".join(
-        ("–" if summaries[present[1]].get(q, {}).get("median_scatter") is None else
-         ("%.2f" % summaries[present[1]][q]["median_scatter"] if q.startswith("b_") else
-          "%.1f %%" % (100 * summaries[present[1]][q]["median_scatter"])))
-        for q in names) + " | |"] if len(present) > 1 else []
+    def row(label, values):
+        return "| %s | | | | | %s | |" % (label, " | ".join(
+            "–" if values.get(q) is None else (("%.2f" if q.startswith("b_") else "%.1f") %
+                                               (values[q] * (1 if q.startswith("b_") else 100))) for q in names))
+    ref_scatter = {}
+    for q in names:
+        vals = [summaries[n][q]["median_scatter"] for n in summaries if q in summaries[n] and
+                summaries[n][q]["median_scatter"] is not None]
+        ref_scatter[q] = vals[0] if vals else None
+    scat = [row("noise floor (rms of %s)" % ", ".join(noise_names), floor),
+            row("seed scatter of one run (reference, median over states)", ref_scatter)]
     with open(os.path.join(a.out, "tables.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines + scat) + "\n")
     print("report: %d variants against %s; wrote %s (%d figures)" % (len(present) - 1, a.reference, a.out, len(figs)))

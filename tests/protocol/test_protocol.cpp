@@ -338,6 +338,10 @@ TEST_CASE("protocol::consolidation: FIRE holds reach a static state the damped h
   scene bad = tiny_scene();
   bad.hold_method = "newton";
   CHECK(error_of([&] { bad.validate(); }).find("hold_method = newton must be damped or fire") != std::string::npos);
+  bad.hold_method = "fire";
+  bad.dt_fraction = 0.35;
+  CHECK(error_of([&] { bad.validate(); }).find("dt_fraction = 0.35 must be <= 0.3 with hold_method = fire") !=
+        std::string::npos);
 }
 
 TEST_CASE("protocol::consolidation: a state shows a modulus only if its stress rises by gel_stress") {

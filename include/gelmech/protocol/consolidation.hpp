@@ -253,7 +253,17 @@ class consolidation {
 
   /// Runs stages 1-3 for the next target phi and returns its measurements.
   phi_measurement advance() {
-    if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::advance", "next target", next_,
+    phi_measurement m = prepare();
+    complete(m);
+    return m;
+  }
+
+  /// The first half of advance(): the compression to the next target phi and the free-wall relaxation there. The
+  /// returned measurement holds the target and the relaxation; complete() tests the state and finishes it. Between
+  /// the two, save() is the relaxed, untested state (a study of the test's own settings starts each variant's
+  /// test from it: gelmech-test-knobs).
+  phi_measurement prepare() {
+    if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::prepare", "next target", next_,
                                            "is past the last target phi");
     const double target = sc_.phi_targets[next_];
     costs_ = target_costs{};
@@ -267,12 +277,19 @@ class consolidation {
       const stage_timer t(costs_.relax, *sys_);
       relax_walls(m);
     }
+    return m;
+  }
+
+  /// The second half of advance(): the stepwise loading test with its probes on the current state (for m of
+  /// prepare(), or, in a consolidation restored from a save() taken there, a copy of it); then the next target.
+  void complete(phi_measurement& m) {
+    if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::complete", "next target", next_,
+                                           "is past the last target phi");
     test(m);
     m.costs = costs_;
     done_targets_.emplace_back(costs_, m.loading.size() > 3);
     costs_ = target_costs{};
     ++next_;
-    return m;
   }
 
  private:

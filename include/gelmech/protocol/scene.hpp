@@ -147,6 +147,11 @@ struct scene {
     require_positive(where, "max_run_steps", max_run_steps);
     if (hold_method != "damped" && hold_method != "fire")
       throw_invalid_argument(where, "hold_method", hold_method.c_str(), "must be damped or fire");
+    // Measured: FIRE holds relax to the damped holds' states up to dt_fraction = 0.3 and diverge from 0.35 on
+    // (no drag; docs/accuracy.md).
+    if (hold_method == "fire" && !(dt_fraction <= 0.3))
+      throw_invalid_argument(where, "dt_fraction", dt_fraction,
+                             "must be <= 0.3 with hold_method = fire (FIRE holds diverge from 0.35 on)");
     if (hold_method == "fire" && brownian_in_tests)
       throw_invalid_argument(where, "hold_method", hold_method.c_str(),
                              "needs brownian_in_tests = false (FIRE minimises; noise has no minimum)");
