@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -115,6 +116,11 @@ contact::lammps_law<double>::params lammps_params(const json& c) {
   return p;
 }
 
+// max that keeps a NaN: std::max(m, NaN) returns m, so a trajectory gone NaN would pass a "<= tol" check.
+double worst(double m, double d) {
+  return std::isnan(m) || std::isnan(d) ? std::numeric_limits<double>::quiet_NaN() : std::max(m, d);
+}
+
 struct deviation {
   // max |gelmech - engine| / scale for x, v, omega, F, torque, over steps [0, 400] and over the whole run
   std::array<double, 5> first400{}, whole{};
@@ -173,10 +179,14 @@ deviation compare(const json& scene, const std::string& engine, const typename L
         const double mine[5] = {p.unwrapped(i, k, sys.domain()), p.v[3 * i + k], p.omega[3 * i + k], p.f[3 * i + k],
                                 p.torque[3 * i + k]};
         for (int q = 0; q < 5; ++q) {
-          const double d = std::abs(mine[q] - r[1 + 3 * q + k]) / dev.scale[q];
-          dev.whole[q] = std::max(dev.whole[q], d);
-          dev.per_frame[fr] = std::max(dev.per_frame[fr], d);
-          if (fr <= 400) dev.first400[q] = std::max(dev.first400[q], d);
+          // A quantity that is zero throughout the engine's run (spins in a head-on collision) has scale 0:
+          // any deviation from it is infinite, none is 0 (0/0 would be NaN, which worst() keeps).
+          const double diff = std::abs(mine[q] - r[1 + 3 * q + k]);
+          const double d = dev.scale[q] > 0 ? diff / dev.scale[q]
+                                            : (diff == 0 ? 0.0 : std::numeric_limits<double>::infinity());
+          dev.whole[q] = worst(dev.whole[q], d);
+          dev.per_frame[fr] = worst(dev.per_frame[fr], d);
+          if (fr <= 400) dev.first400[q] = worst(dev.first400[q], d);
         }
       }
     }
@@ -197,7 +207,7 @@ std::string report(const std::string& name, const std::string& engine, const dev
     double m = 0;
     std::size_t next = 100;
     for (std::size_t fr = 0; fr < d.frames; ++fr) {
-      m = std::max(m, d.per_frame[fr]);
+      m = worst(m, d.per_frame[fr]);
       if (fr == next || fr + 1 == d.frames) {
         os << " " << fr << ":" << m;
         next *= 2;
@@ -221,8 +231,10 @@ void check_scene(const std::string& name) {
     CAPTURE(engine);
     for (int q = 0; q < 5; ++q) {
       CAPTURE(q);
-      CHECK(d.first400[q] <= 1e-9);
-      CHECK(d.whole[q] <= 1e-6);  // longer runs: reported, loosely bounded (growth is discussed in the docs)
+      // Measured (2026-12): at most 2.9e-14 over every scene and the whole of each run (up to 2000 steps), the
+      // engines' own last-bit differences; 1e-12 leaves a margin of 35 and fails on NaN.
+      CHECK(d.first400[q] <= 1e-12);
+      CHECK(d.whole[q] <= 1e-12);
     }
   }
 }

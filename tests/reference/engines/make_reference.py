@@ -339,6 +339,44 @@ def run_once(s, engine, tdir):
     return data, img, pairs, meta_run
 
 
+def check_files():
+    """Every <scene>.<engine>.meta.json's data files (.f64, images, pairs) hash to the sha256 it records, and every
+    scene's engines have their meta file: the committed reference cannot change unnoticed."""
+    bad = n = 0
+    for name in sorted(os.listdir(HERE)):
+        if not re.match(r"^[A-Za-z0-9_]+\.json$", name):
+            continue
+        with open(os.path.join(HERE, name)) as f:
+            scene = json.load(f)
+        for e in scene.get("engines", []):
+            base = "%s.%s" % (scene["name"], e)
+            meta_path = os.path.join(HERE, base + ".meta.json")
+            if not os.path.exists(meta_path):
+                print("MISSING %s.meta.json" % base)
+                bad += 1
+                continue
+            with open(meta_path) as f:
+                meta = json.load(f)
+            entries = [(meta["file"], meta["sha256"])]
+            for sub in ("images", "pairs"):
+                if sub in meta:
+                    entries.append((meta[sub]["file"], meta[sub]["sha256"]))
+            for fname, digest in entries:
+                n += 1
+                path = os.path.join(HERE, fname)
+                if not os.path.exists(path):
+                    print("MISSING %s" % fname)
+                    bad += 1
+                    continue
+                with open(path, "rb") as f:
+                    got = hashlib.sha256(f.read()).hexdigest()
+                if got != digest:
+                    print("MISMATCH %s: sha256 %s, its meta file says %s" % (fname, got, digest))
+                    bad += 1
+    print("%d files checked, %d bad" % (n, bad))
+    return 1 if bad or n == 0 else 0
+
+
 def produce(s, engine, out, keep=None, repeat=1):
     if shutil.which(BINARIES[engine]) is None:
         print("engine binary %r not found: skipping" % BINARIES[engine])
@@ -432,7 +470,11 @@ def main():
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--all", action="store_true")
     ap.add_argument("--verify", action="store_true")
+    ap.add_argument("--check-files", action="store_true",
+                    help="check every committed data file against the sha256 of its meta file (no engines needed)")
     a = ap.parse_args()
+    if a.check_files:
+        sys.exit(check_files())
     if a.all or a.verify:
         jobs = all_jobs(a.scene, a.engine)
     else:

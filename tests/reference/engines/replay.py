@@ -606,20 +606,26 @@ def main():
             mine = sim.run()
             nat = len(s["particles"])
             res = compare(mine, ref, nat)
-            worst = max(d / sc if sc > 0 else (0.0 if d == 0 else math.inf) for d, sc, _ in res.values())
+            rel = [d / sc if sc > 0 else (0.0 if d == 0 else math.inf) for d, sc, _ in res.values()]
+            # NaN is sticky: max() would skip a NaN that is not first, and a trajectory gone NaN would pass.
+            worst = math.nan if any(math.isnan(r) for r in rel) else max(rel)
             bitwise = all(d == 0 for d, _, _ in res.values())
             ok = bitwise if nat == 2 else worst <= 1e-12
             n += 1
-            bad += 0 if ok else 1
             meta = os.path.join(a.dir, "%s.%s.meta.json" % (s["name"], e))
             rb = ""
             if os.path.exists(meta):
                 with open(meta) as f:
                     m = json.load(f)
                 if "rebuild_steps" in m:
-                    rb = " rebuilds %s" % ("match" if m["rebuild_steps"] == sim.rebuilds else
-                                           "DIFFER %s vs %s" % (sim.rebuilds, m["rebuild_steps"]))
-            print("%-13s %-8s %s  worst rel %.2e%s" % (s["name"], e, "bitwise" if bitwise else
+                    # The steps at which LAMMPS rebuilt its lists re-wrap the atoms: a replay that rebuilds at
+                    # other steps follows another trajectory of image flags, so a mismatch fails.
+                    same = m["rebuild_steps"] == sim.rebuilds
+                    rb = " rebuilds %s" % ("match" if same else "DIFFER %s vs %s" % (sim.rebuilds, m["rebuild_steps"]))
+                    if not same:
+                        ok = False
+            bad += 0 if ok else 1
+            print("%-13s %-8s %s  worst rel %.2e%s" % (s["name"], e, "bitwise" if (bitwise and ok) else
                                                       ("ok     " if ok else "FAIL   "), worst, rb))
             for name, (d, sc, first) in res.items():
                 if d:
