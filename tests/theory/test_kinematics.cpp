@@ -52,8 +52,10 @@ TEST_CASE("theory::kinematics: invalid input names function, parameter and value
         "gelmech::theory::affine_kinematics: e_o = -0.1 must be finite and >= 0");
   CHECK(message_of([] { affine_kinematics(0.1, 0.3, 0.0); }) ==
         "gelmech::theory::affine_kinematics: lever = 0 must be finite and > 0");
-  CHECK(message_of([] { affine_kinematics(0.1, std::nan(""), 0.5); }).find("theta = nan must be finite") !=
+  CHECK(message_of([] { affine_kinematics(0.1, std::nan(""), 0.5); }).find("theta = nan must lie in [0, 1.57") !=
         std::string::npos);
+  CHECK(message_of([] { affine_kinematics(0.1, 3.0, 0.5); }) ==
+        "gelmech::theory::affine_kinematics: theta = 3 must lie in [0, 1.5707963267948968]");
   CHECK(message_of([] { affine_displacement_vector(0.1, 0.3, 0.2, -1.0); }) ==
         "gelmech::theory::affine_displacement_vector: lever = -1 must be finite and > 0");
 }

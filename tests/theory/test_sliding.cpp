@@ -67,6 +67,53 @@ TEST_CASE_TEMPLATE("theory::critical_strain: vanishes with F0 or mu, and scales 
   CHECK(ulps(ec0, 2.0L * 0.5L * (long double)T(0.005) / ((long double)kt * 0.5L) * (1 + mubar)) <= 1);
 }
 
+// Eq. (15) at any magnitude of its inputs: each of mu, k_n, k_t, F0 and L drawn log-uniformly over the whole
+// exponent range of T, against the stable form 2 mu F0 (mubar + sqrt(mubar^2 + 1)) / (k_t L) in cpp_bin_float_50
+// (exponent range ~1e+-646456993: nothing over- or underflows there). Where the true e_c is a normal T: within the
+// bound above (1 ulp); beyond the largest T: +inf; below the smallest normal: within one denormal step.
+TEST_CASE_TEMPLATE("theory::critical_strain: exact at extreme magnitudes; +inf beyond the range, not NaN", T, float,
+                   double, long double) {
+  using lim = std::numeric_limits<T>;
+  // The case of issue 11: every product of the direct evaluation over- or underflows, e_c = 8.
+  const T big = T(std::pow(2.0L, lim::max_exponent * 2 / 3)), small = T(1) / big;
+  CHECK(ulps(critical_strain(contact_params<T>{big, big, big, small, T(0.5)}), 8.0L) <= 1);
+  // Beyond the range: +inf (the true value overflows), not NaN; below it: 0 or a denormal.
+  CHECK(critical_strain(contact_params<T>{big, T(1), big, T(1), T(0.5)}) == lim::infinity());
+  CHECK(critical_strain(contact_params<T>{T(1), small, T(1), T(1), small}) == lim::infinity());
+  const T tiny = critical_strain(contact_params<T>{T(1), T(1), small, small, T(1)});
+  CHECK(tiny >= T(0));
+  CHECK(tiny <= lim::denorm_min());
+  // Random magnitudes over the whole range.
+  std::mt19937_64 rng(1015);
+  std::uniform_real_distribution<double> ex(double(lim::min_exponent) * 0.95, double(lim::max_exponent) * 0.95);
+  int normal = 0, over = 0, under = 0;
+  for (int i = 0; i < 3000; ++i) {
+    T v[5];
+    for (T& x : v) x = T(std::pow(2.0L, (long double)ex(rng)));
+    const contact_params<T> c{v[0], v[1], v[2], v[3], v[4]};
+    const mp50 mb = mp50(c.mu) * mp50(c.k_n) / mp50(c.k_t);
+    const mp50 ref = 2 * mp50(c.mu) * mp50(c.F0) * (mb + sqrt(mb * mb + 1)) / (mp50(c.k_t) * mp50(c.lever));
+    const T ec = critical_strain(c);
+    if (ref > mp50(lim::max())) {
+      CHECK(ec == lim::infinity());
+      ++over;
+    } else if (ref < mp50(lim::min())) {
+      CHECK(abs(mp50(ec) - ref) <= mp50(lim::denorm_min()));
+      ++under;
+    } else {
+      CHECK_MESSAGE(ulps(ec, static_cast<long double>(ref)) <= 1,
+                    "mu " << double(c.mu) << " k_n " << double(c.k_n) << " k_t " << double(c.k_t) << " F0 "
+                          << double(c.F0) << " L " << double(c.lever));
+      ++normal;
+    }
+  }
+  MESSAGE(theory_test::type_name<T>() << ": " << normal << " normal, " << over << " overflowing, " << under
+                                      << " underflowing results");
+  CHECK(normal > 500);
+  CHECK(over > 100);
+  CHECK(under > 100);
+}
+
 TEST_CASE("theory::critical_strain: invalid input names function, parameter and value") {
   CHECK(message_of([] { critical_strain(contact_params<double>{1, 1, -0.5, 0.005, 0.5}); }) ==
         "gelmech::theory::critical_strain: mu = -0.5 must be finite and >= 0");
@@ -224,6 +271,25 @@ TEST_CASE_TEMPLATE("theory::sliding_band: below e_c and at e_o = 0 nothing slide
   CHECK_FALSE(sliding_band_at(contact_params<T>{T(1), T(1), T(0.5), T(0), T(0.5)}, T(0)).sliding);
 }
 
+// mu F0 = 0 (no attraction or no friction): every contact beyond atan(mubar) slides at any e_o > 0, however small
+// (k_t L e_o underflowing to 0 made a = 0/0 and the edges NaN).
+TEST_CASE_TEMPLATE("theory::sliding_band: mu F0 = 0 at the smallest strains gives (atan mubar, pi/2)", T, float, double,
+                   long double) {
+  using lim = std::numeric_limits<T>;
+  for (const T e : {lim::denorm_min(), lim::min(), T(1e-30), T(1)}) {
+    const sliding_band<T> b = sliding_band_at(contact_params<T>{T(1), T(2), T(0.5), T(0), T(0.5)}, e);
+    CHECK(b.sliding);
+    CHECK(b.roots.a == T(0));
+    CHECK(ulps(b.theta_lo, std::atan(0.25L)) <= 2);
+    CHECK(b.theta_hi == detail::half_pi<T>());
+  }
+  // Huge stiffness ratios: mubar is formed without overflowing mu k_n.
+  const T big = T(std::pow(2.0L, lim::max_exponent * 2 / 3));
+  const sliding_band<T> b = sliding_band_at(contact_params<T>{big, big, big, T(0), T(0.5)}, T(0.01));
+  CHECK(ulps(b.roots.mubar, (long double)big) <= 1);
+  CHECK(b.sliding);
+}
+
 TEST_CASE("theory::sliding_band: invalid input names function, parameter and value") {
   const contact_params<double> c{1, 1, 0.5, 0.005, 0.5};
   CHECK(message_of([&] { sliding_band_at(c, -1e-3); }) ==
@@ -232,4 +298,9 @@ TEST_CASE("theory::sliding_band: invalid input names function, parameter and val
         "gelmech::theory::sliding_onset_roots: e_o = nan must be finite and >= 0");
   CHECK(message_of([&] { contact_slides(contact_params<double>{1, 1, 0.5, 0.005, 0}, 0.1, 0.2); }) ==
         "gelmech::theory::contact_slides: lever = 0 must be finite and > 0");
+  CHECK(message_of([&] { contact_slides(c, 0.1, 2.0); }) ==
+        "gelmech::theory::affine_kinematics: theta = 2 must lie in [0, 1.5707963267948968]");
+  CHECK(message_of([&] { contact_slides(c, 0.1, -0.1); }) ==
+        "gelmech::theory::affine_kinematics: theta = -0.1 must lie in [0, 1.5707963267948968]");
+  CHECK_NOTHROW(contact_slides(c, 0.1, std::atan2(1.0, 0.0)));  // pi/2 as computed
 }

@@ -136,4 +136,7 @@ TEST_CASE("theory::yield_stress: invalid input names function, parameter and val
   y = {};
   y.m = 5;
   CHECK(message_of([&] { yield_at(y, 0.2); }).find("m = 5 must be 1") != std::string::npos);
+  y = {};
+  y.level = static_cast<yield_strain_level>(7);  // e.g. an int read from a file
+  CHECK(message_of([&] { yield_at(y, 0.2); }).find("level = 7 is not a yield_strain_level") != std::string::npos);
 }

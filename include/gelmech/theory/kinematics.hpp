@@ -52,7 +52,10 @@ affine_displacement<Real> affine_kinematics(Real e_o, Real theta, Real lever) {
   detail::check_real<Real>();
   constexpr const char* where = "gelmech::theory::affine_kinematics";
   require_nonnegative(where, "e_o", e_o);
-  require_finite(where, "theta", theta);
+  // Eq. (7)-(8) hold on one octant of the sphere of normals; the closed forms integrate over theta in [0, pi/2]
+  // (pi/2 rounded up: an angle computed as pi/2 may round to either neighbour).
+  using std::nextafter;
+  require_closed_interval(where, "theta", theta, Real(0), nextafter(detail::half_pi<Real>(), Real(2)));
   require_positive(where, "lever", lever);
   using std::cos;
   using std::sin;

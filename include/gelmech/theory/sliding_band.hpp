@@ -47,7 +47,7 @@ onset_roots<Real> sliding_onset_roots(const contact_params<Real>& p, Real e_o) {
   constexpr Real nan = std::numeric_limits<Real>::quiet_NaN();
   constexpr Real inf = std::numeric_limits<Real>::infinity();
   onset_roots<Real> r{};
-  r.mubar = p.mu * p.k_n / p.k_t;
+  r.mubar = p.mu * (p.k_n / p.k_t);  // the ratio first: mu k_n may overflow where mubar does not
   const detail::dword<Real> ec = detail::critical_strain_dw(p);
   r.critical_strain = ec.hi;
   r.excess = (e_o - ec.hi) - ec.lo;  // e_o - ec.hi is exact near the root (Sterbenz); then one rounding
@@ -58,7 +58,9 @@ onset_roots<Real> sliding_onset_roots(const contact_params<Real>& p, Real e_o) {
     r.real = false;
     return r;
   }
-  r.a = p.mu * p.F0 / (p.k_t * p.lever * e_o);
+  // a = mu F0 / (k_t L e_o), formed as (mu / k_t) (F0 / L) / e_o: with mu F0 = 0 it is 0 at any e_o > 0 (the
+  // product k_t L e_o underflows to 0 for a tiny e_o, and 0/0 made the band edges NaN); large values go to +inf.
+  r.a = (p.mu == Real(0) || p.F0 == Real(0)) ? Real(0) : (p.mu / p.k_t) * (p.F0 / p.lever) / e_o;
   // disc = 1 - 4a(mubar + a) = -4 (a - a_c)(a + 1/(4 a_c)) with a_c = 1/(2 g), g = mubar + hypot(mubar, 1),
   // and a = a_c e_c/e_o: disc = (1 - e_c/e_o)(1 + (e_c/e_o)/g^2). 1 - e_c/e_o = (e_o - e_c)/e_o with e_o - e_c from
   // the double-word e_c, so neither the naive 1 - 4a(mubar + a) ~ 1 - (1 - tiny) nor the rounding of e_c cancels.
@@ -137,7 +139,7 @@ sliding_band<Real> sliding_band_at(const contact_params<Real>& p, Real e_o, band
 template <class Real>
 bool contact_slides(const contact_params<Real>& p, Real e_o, Real theta) {
   validate("gelmech::theory::contact_slides", p);
-  const affine_displacement<Real> u = affine_kinematics(e_o, theta, p.lever);
+  const affine_displacement<Real> u = affine_kinematics(e_o, theta, p.lever);  // checks 0 <= theta <= pi/2
   return p.k_t * u.tangential > p.mu * (p.k_n * u.normal + p.F0);
 }
 

@@ -56,6 +56,10 @@ void validate(const char* where, const yield_params<Real>& y) {
   require_positive(where, "alpha_prefactor", y.alpha_prefactor);
   require_finite(where, "alpha_exponent", y.alpha_exponent);
   require_positive(where, "z", y.z);
+  if (y.level != yield_strain_level::particle && y.level != yield_strain_level::chain_stiffness &&
+      y.level != yield_strain_level::chain)
+    throw_invalid_argument(where, "level", static_cast<int>(y.level),
+                           "is not a yield_strain_level (particle, chain_stiffness or chain)");
 }
 
 /// alpha(phi) = alpha_0 phi^a (seed: 3.3 phi^(4/3); note alpha > 1 for phi > 0.41 with the defaults).
