@@ -3,7 +3,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -63,6 +65,21 @@ inline std::string run_program(const std::vector<std::string>& argv) {
   (void)argv;
   return "running a program is not supported on this platform";
 #endif
+}
+
+/// A data file of an installed program: `relative` (e.g. ../share/gelmech/plot_results.py) from the folder of the
+/// running executable if that file exists, else `fallback` (the source tree the program was built from).
+inline std::string default_data_file(const std::string& relative, const std::string& fallback) {
+  if (relative.empty()) return fallback;
+  std::error_code ec;
+#if defined(__linux__)
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path candidate = (exe.parent_path() / relative).lexically_normal();
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate.string();
+  }
+#endif
+  return fallback;
 }
 
 }  // namespace gelmech_programs

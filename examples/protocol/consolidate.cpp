@@ -36,6 +36,9 @@
 #ifndef GELMECH_PLOT_SCRIPT
 #define GELMECH_PLOT_SCRIPT ""
 #endif
+#ifndef GELMECH_INSTALLED_PLOT_SCRIPT
+#define GELMECH_INSTALLED_PLOT_SCRIPT ""
+#endif
 
 namespace fs = std::filesystem;
 using namespace gelmech;
@@ -169,7 +172,8 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"gelmech-consolidate: the seed's consolidation experiment (flocculation, stepwise compression and\n"
                "decompression at each target phi, the structural analyses) with CSV/JSON/figure/snapshot results"};
-  std::string preset = "default", scene_file, out = "results", plot_script = GELMECH_PLOT_SCRIPT;
+  std::string preset = "default", scene_file, out = "results",
+              plot_script = default_data_file(GELMECH_INSTALLED_PLOT_SCRIPT, GELMECH_PLOT_SCRIPT);
   std::vector<std::string> overrides;
   std::vector<double> F0s{0.005, 0.025};
   int seeds = 1, jobs = 2;
@@ -352,6 +356,7 @@ int main(int argc, char** argv) {
       if (!figures) std::fprintf(stderr, "warning: figures: %s\n", figure_note.c_str());
     }
     extra["figures"] = figure_note;
+    extra["plot_script"] = no_figures ? std::string() : plot_script;
     extra["wall_seconds"] = board.seconds();
     protocol::write_study(stage.path(), runs, extra);  // rewrites the tables and the summary with the figure status
     // Checked again: the folder may have changed during the study.

@@ -1,7 +1,8 @@
 # Packaging tests: a downstream project builds against gelmech (1) installed to a temporary prefix and found
 # with find_package, (2) pulled in with add_subdirectory; the installed pkg-config file resolves.
 set(args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -DGENERATOR=${CMAKE_GENERATOR})
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -DGENERATOR=${CMAKE_GENERATOR}
+         -DCXX=${CMAKE_CXX_COMPILER})
 foreach(step install find_package add_subdirectory pkg_config)
   add_test(NAME package/${step} COMMAND ${CMAKE_COMMAND} -DSTEP=${step} ${args}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)

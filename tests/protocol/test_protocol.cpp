@@ -85,6 +85,19 @@ TEST_CASE("protocol::scene: bad values are refused, naming the parameter and the
   s = scene{};
   CHECK(error_of([&] { protocol::apply_override(s, "mue=0.3"); }).find("mue is not a scene parameter") !=
         std::string::npos);
+  // Did you mean: the nearest key for a slip of one or two letters, nothing for a word that is no key at all.
+  CHECK(error_of([&] { protocol::apply_override(s, "mue=0.3"); }).find("did you mean mu?") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "equilibrum_rtol=1e-3"); })
+            .find("did you mean equilibrium_rtol?") != std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "Max_Hold_Step=100"); }).find("did you mean max_hold_steps?") !=
+        std::string::npos);
+  CHECK(error_of([&] { protocol::apply_override(s, "temperature=1"); }).find("--print-scene lists them") !=
+        std::string::npos);
+  CHECK(protocol::nearest_scene_key("dt") == "dt_fraction");  // the one key it begins
+  CHECK(protocol::nearest_scene_key("xyz") == "");
+  CHECK(protocol::nearest_scene_key("phi_target") == "phi_targets");
+  CHECK(protocol::nearest_scene_key("rollin") == "rolling");
+  CHECK(protocol::scene_keys().size() == protocol::to_json(scene{}).size());  // every key, once
   CHECK(error_of([&] { protocol::apply_override(s, "n=abc"); }).find("n = \"abc\" has the wrong type") !=
         std::string::npos);
   CHECK(error_of([&] { protocol::apply_override(s, "rolling=maybe"); }).find("rolling = maybe") !=

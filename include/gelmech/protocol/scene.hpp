@@ -270,6 +270,62 @@ std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>> read_fie
 }
 }  // namespace detail
 
+/// The scene's keys, in the order of GELMECH_SCENE_FIELDS (and `rolling`).
+inline const std::vector<std::string>& scene_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+#define GELMECH_X(f) k.emplace_back(#f);
+    GELMECH_SCENE_FIELDS(GELMECH_X)
+#undef GELMECH_X
+    k.emplace_back("rolling");
+    return k;
+  }();
+  return keys;
+}
+
+namespace detail {
+/// Levenshtein distance (insertions, deletions, substitutions; ASCII case folded), for "did you mean".
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace detail
+
+/// The scene key nearest to a misspelt one: the only key it begins ("dt" -> dt_fraction), else the key within the
+/// fewest edits if that is near enough to be what was meant (at most a third of its letters wrong, at most 3), else "".
+inline std::string nearest_scene_key(const std::string& key) {
+  std::string prefixed;
+  int prefixes = 0;
+  for (const auto& k : scene_keys())
+    if (key.size() >= 2 && k.size() > key.size() && k.compare(0, key.size(), key) == 0) {
+      prefixed = k;
+      ++prefixes;
+    }
+  if (prefixes == 1) return prefixed;
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const auto& k : scene_keys()) {
+    const std::size_t d = detail::edit_distance(key, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  const std::size_t allowed = std::min<std::size_t>(3, std::max<std::size_t>(1, key.size() / 3));
+  return best_d <= allowed ? best : std::string();
+}
+
 /// Sets the fields named in j; unknown keys are errors (a typo must not silently keep a default). Numbers are not
 /// coerced: an integer field takes only an integral value in its range, a flag only true or false. The keys set
 /// are added to *keys_set when given (so that a caller knows which values were stated explicitly).
@@ -288,7 +344,12 @@ inline void apply_json(scene& s, const nlohmann::json& j, std::set<std::string>*
       s.rolling = rolling_model_from(r);
       known = true;
     }
-    if (!known) throw_invalid_argument("gelmech::protocol::scene", "key", k.c_str(), "is not a scene parameter");
+    if (!known) {
+      const std::string near = nearest_scene_key(k);
+      throw_invalid_argument("gelmech::protocol::scene", "key", k.c_str(),
+                             near.empty() ? "is not a scene parameter (--print-scene lists them)"
+                                          : ("is not a scene parameter; did you mean " + near + "?").c_str());
+    }
     if (keys_set) keys_set->insert(k);
   }
 }
