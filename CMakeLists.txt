@@ -107,3 +107,19 @@ endif()
 if(GELMECH_INSTALL)
   include(cmake/gelmechInstall.cmake)
 endif()
+
+# The API reference (Debian: doxygen): cmake --build build --target api_docs -> build/docs/api/html/index.html.
+# Any Doxygen warning fails the target (CI builds it).
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(Doxygen QUIET)
+  if(DOXYGEN_FOUND)
+    set(GELMECH_API_DOCS_DIR ${PROJECT_BINARY_DIR}/docs/api)
+    configure_file(${PROJECT_SOURCE_DIR}/docs/api/Doxyfile.in ${GELMECH_API_DOCS_DIR}/Doxyfile @ONLY)
+    add_custom_target(api_docs
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${GELMECH_API_DOCS_DIR}
+      COMMAND ${DOXYGEN_EXECUTABLE} ${GELMECH_API_DOCS_DIR}/Doxyfile
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      COMMENT "gelmech: API reference with Doxygen (warnings: ${GELMECH_API_DOCS_DIR}/warnings.txt)"
+      VERBATIM)
+  endif()
+endif()

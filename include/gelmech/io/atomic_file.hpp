@@ -245,7 +245,7 @@ class staged_directory {
     detail::fsync_path(dir, true);
   }
 
-  /// The portable commit: previous -> <final>.old-<pid>, staging -> <final>, remove the old one. Public for tests
+  /// The portable commit: previous -> `FINAL.old-PID`, staging -> `FINAL`, remove the old one. Public for tests
   /// of the fallback path; commit() uses it when the atomic exchange is unavailable.
   void commit_by_two_renames() {
     namespace fs = std::filesystem;
