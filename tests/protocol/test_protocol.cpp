@@ -227,7 +227,7 @@ TEST_CASE("protocol::initial configuration: N spheres without overlap at phi0 be
   CHECK(c3.particles.x != p.x);
 }
 
-TEST_CASE("protocol::consolidation: held states are in static equilibrium; a checkpoint continues bitwise") {
+TEST_CASE("protocol::consolidation: the first test's strains; a checkpoint continues bitwise") {
   const scene s = tiny_scene();
   using law = protocol::consolidation_law<contact::seed_convention>;
   using run_t = protocol::consolidation<law, dem::langevin<double>>;
@@ -235,11 +235,7 @@ TEST_CASE("protocol::consolidation: held states are in static equilibrium; a che
   CHECK(a.dt() == doctest::Approx(s.dt_fraction * a.system().time_step_limit().dt_critical).epsilon(1e-15));
   const auto m0 = a.advance();
   CHECK(m0.phi == doctest::Approx(s.phi_targets[0]).epsilon(0.05));  // the free-wall relaxation opens the gap a bit
-  REQUIRE(m0.loading.size() >= 3);
-  for (const auto& q : m0.loading)
-    if (q.converged)  // top and bottom walls carry the same stress at equilibrium (Newton on the whole network)
-      CHECK(std::abs(q.sigma_top - q.sigma_bottom) <=
-            s.equilibrium_rtol * std::abs(q.sigma()) + s.equilibrium_atol + 1e-300);
+  REQUIRE(m0.loading.size() >= 3);  // (static equilibrium is checked independently: the virial test case below)
   // Strains are those of the gap relative to the relaxed gap.
   CHECK(m0.loading[1].strain == doctest::Approx(s.strain_increment).epsilon(1e-12));
 
@@ -277,6 +273,66 @@ TEST_CASE("protocol::consolidation: held states are in static equilibrium; a che
   const auto m1j = protocol::phi_measurement_from(nlohmann::json::parse(j.dump()));
   CHECK(protocol::to_json(m1j) == j);
   CHECK(m1j.loading.back().sigma_bottom == m1.loading.back().sigma_bottom);
+}
+
+TEST_CASE("protocol::consolidation: a held state's wall stress is the network's virial stress, at rest") {
+  // Independent of the hold's own criterion (top and bottom stresses agree and stop changing): for pairwise
+  // forces, sum over contacts (x_i - x_j) . f_i<-j = sum over particles x_i . F_i, so in static equilibrium (F_i = 0
+  // on every free particle) the contacts' virial W_zz equals the walls' L^2 (z_top sigma_top - z_bottom sigma_bottom).
+  // Both are computed here from the state (contact forces through for_each_contact, wall positions from the
+  // particles), compared with the stresses the protocol recorded, and the free particles' residual forces must be
+  // small against the load. Both Table I attractions, damped and FIRE holds.
+  for (const double F0 : {0.005, 0.025})
+    for (const std::string method : {"damped", "fire"}) {
+      CAPTURE(F0);
+      CAPTURE(method);
+      scene s = tiny_scene();
+      s.F0 = F0;
+      s.hold_method = method;
+      s.max_hold_steps = 20000;
+      using law = protocol::consolidation_law<contact::seed_convention>;
+      using run_t = protocol::consolidation<law, dem::langevin<double>>;
+      run_t a(s);
+      const auto m = a.advance();
+      REQUIRE(m.loading.size() >= 3);
+      for (const auto& q : m.loading) CHECK(q.converged);  // the tiny scene's holds converge
+      const auto& last = m.loading.back();  // advance() ends on this hold (the probes test copies)
+      const auto& sys = a.system();
+      const auto& p = sys.state();
+      double z_top = 0, z_bottom = 0, residual = 0, load = 0;
+      std::size_t n_top = 0, n_bottom = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.group[i] == protocol::top_wall) z_top += p.x[3 * i + 2], ++n_top;
+        if (p.group[i] == protocol::bottom_wall) z_bottom += p.x[3 * i + 2], ++n_bottom;
+      }
+      REQUIRE(n_top > 0);
+      REQUIRE(n_bottom > 0);
+      z_top /= double(n_top);
+      z_bottom /= double(n_bottom);
+      const double z_mid = 0.5 * (z_top + z_bottom), L = a.side();
+      double W = 0;
+      sys.for_each_contact([&](std::size_t, std::size_t, const auto& ps, const auto& f, const double*) {
+        W += ps.r * ps.n[2] * f[2];  // (x_i - x_j)_z = r n_z; f: the force on i
+        load += std::abs(ps.r * ps.n[2] * f[2]);
+      });
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.group[i] == protocol::network) residual += std::abs((p.x[3 * i + 2] - z_mid) * p.f[3 * i + 2]);
+      const double W_walls = L * L * ((z_top - z_mid) * last.sigma_top - (z_bottom - z_mid) * last.sigma_bottom);
+      const double H = z_top - z_bottom;
+      // The network is compressed: it pushes both walls apart, with a secant modulus of a gel at phi 0.2 (measured
+      // 0.05 k_n / D for both attractions; a suspension has none, a crystal ~1).
+      CHECK(last.sigma() > 0);
+      const double modulus = (last.sigma() - m.loading.front().sigma()) / last.strain;
+      CHECK(modulus > 1e-3);
+      CHECK(modulus < 0.3);
+      // The virial stress of the network equals the wall stress: W / (L^2 H) against sigma, to the residual
+      // forces' share (x F summed over free particles bounds |W - W_walls| exactly) plus round-off.
+      CHECK(std::abs(W - W_walls) <= residual + 1e-12 * load);
+      CHECK(std::abs(W / (L * L * H) - last.sigma()) <= 1e-3 * last.sigma());  // measured <= 2e-5
+      // At rest: the residual forces carry less than 0.1 % of what the contacts carry (the sum of |r_z f_z|;
+      // measured 2.6e-6 ... 6.3e-5 of it).
+      CHECK(residual <= 1e-3 * load);
+    }
 }
 
 TEST_CASE("protocol::consolidation: progress counts every step and estimates the rest") {
