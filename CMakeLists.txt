@@ -69,8 +69,8 @@ if(OpenMP_CXX_FOUND)
 endif()
 # The DEM kernel's AVX2 pair loop (chosen at run time in baseline x86-64 builds, include/gelmech/dem/system.hpp)
 # handles 32-byte vector packs; GCC warns once per translation unit how such packs would be passed between
-# functions without AVX (-Wpsabi). They never are: all lane code is always inlined.
-target_compile_options(gelmech_dem INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+# functions without AVX (-Wpsabi; clang says so too). They never are: all lane code is always inlined.
+target_compile_options(gelmech_dem INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>)
 set_target_properties(gelmech_dem PROPERTIES EXPORT_NAME dem)
 list(APPEND GELMECH_EXPORTED_TARGETS gelmech_dem)
 

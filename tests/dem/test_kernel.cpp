@@ -176,6 +176,16 @@ TEST_CASE("dem::system: an unsafe time step fails with a clear error") {
                   gelmech::invalid_argument);
   CHECK_THROWS_AS(dem::system<seed_l>(ps, periodic_box(1.5, 6.0), seed_params, default_settings()),
                   gelmech::invalid_argument);  // box shorter than two cutoffs
+  // A finite position 2^31 periods or more outside a periodic box: an error naming the particle, not an
+  // overflowing image count (found by fuzzing the checkpoint reader).
+  auto far = ps;
+  far.x[3 * 2] = 4.46109e213;
+  const std::string far_message = "particle id " + std::to_string(far.id[2]) +
+                                  " at 4.46109e+213 along axis 0 is more than 2^31 periods outside the box";
+  CHECK_THROWS_WITH_AS(dem::system<seed_l>(far, periodic_box(6.0, 6.0), seed_params, default_settings()),
+                       doctest::Contains(far_message.c_str()), gelmech::runtime_error);
+  far.x[3 * 2] = 6.0 * 1e6;  // far, but an image count a run can hold: wrapped
+  CHECK_NOTHROW(dem::system<seed_l>(far, periodic_box(6.0, 6.0), seed_params, default_settings()));
 }
 
 TEST_CASE("dem::langevin: equipartition of translation and rotation, uniform and Gaussian noise") {

@@ -257,6 +257,10 @@ TEST_CASE("io::lammps_data: malformed input names the file, the line and the fie
       {"t\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n\nAtoms\n", "bad.data:8: the header has no 'zlo zhi' line", false},
       {"t\n\n2 atoms\n1 atom types\n10 0 xlo xhi\n", "bad.data:5: header: xlo = 10 must be < xhi = 0", true},
       {"t\n\n2 atoms\n3 bonds\n", "bad.data:4: header: bonds are not supported (atom_style sphere only)", false},
+      // found by fuzzing (tests/fuzz/corpus/lammps_data/regression-huge-count): no allocation for a count the file
+      // cannot hold
+      {"t\n\n333333333333332 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n0 10 zlo zhi\n\nAtoms\n\n",
+       "the header says 333333333333332 atoms, but the file has only", false},
       {"t\n\n2 atoms\n0 0 0 xy xz yz\n", "bad.data:4: header: triclinic boxes (xy xz yz) are not supported", false},
       {"t\n\n2 atoms\n2 atomz\n", "bad.data:4: unknown header line '2 atomz'", false},
       {h + "Atoms # atomic\n\n", "bad.data:10: Atoms section is for atom_style 'atomic', expected 'sphere'", false},

@@ -160,6 +160,10 @@ TEST_CASE("protocol::checkpoint: states no run writes are refused even with a va
   refused([](auto& st) { st.particles.mode[3] = static_cast<dem::motion>(9); }, 1, "unknown motion mode 9");
   refused([](auto& st) { st.particles.v[5] = std::numeric_limits<double>::infinity(); }, 1, "not finite");
   refused([](auto& st) { st.particles.group[0] = protocol::top_wall; }, 1, "holds 149 free particles, the scene 150");
+  // Found by fuzzing (tests/fuzz/corpus/checkpoint/regression-position-4e213): a finite position far outside the
+  // box reached the kernel's periodic wrap, whose image count overflowed int (undefined behaviour).
+  refused([](auto& st) { st.particles.x[3 * 4] = 4.46109e213; }, 1, "outside the run's box (coordinate 0 = 4.46109e+213)");
+  refused([](auto& st) { st.particles.x[3 * 4 + 2] = -1e3; }, 1, "outside the run's box (coordinate 2 = -1000)");
   REQUIRE(!f.st.contacts.empty());
   refused([](auto& st) { st.contacts[0].id_j = 987654321; }, 1, "that are not two of its particles");
   refused([](auto& st) { st.contacts[0].history[0] = std::numeric_limits<double>::quiet_NaN(); }, 1,

@@ -472,6 +472,12 @@ class system {
         Real& x = p_.x[3 * i + d];
         if (x < lo || x >= box_.hi[d]) {
           const Real k = std::floor((x - lo) / len);
+          // An image count beyond 32 bits is no motion a run makes (a blow-up, or a corrupt input state): an
+          // error naming the particle, not an undefined conversion (found by fuzzing the checkpoint reader).
+          if (!(std::abs(k) < Real(2147483647)))
+            throw runtime_error("gelmech::dem::system: particle id " + std::to_string(p_.id[i]) + " at " +
+                                gelmech::detail::format_value(x) + " along axis " + std::to_string(d) +
+                                " is more than 2^31 periods outside the box (the run blew up, or a corrupt state)");
           const Real before = x;
           x -= k * len;
           if (x >= box_.hi[d]) x -= len;  // rounding at the upper edge

@@ -306,6 +306,11 @@ lammps_data<Real> parse_lammps_data(std::string_view text, const std::string& na
     if (!have_axis[d])
       ctx.fail(header_end_line, std::string("the header has no '") + "xyz"[d] + "lo " + "xyz"[d] + "hi' line");
   const auto n = static_cast<std::size_t>(*natoms);
+  // Every atom takes a line of the Atoms section: a count beyond the file's lines is refused before anything is
+  // allocated for it (found by fuzzing: "333333333333332 atoms" asked for petabytes).
+  if (n > lines.size())
+    ctx.fail(header_end_line, "the header says " + std::to_string(n) + " atoms, but the file has only " +
+                                  std::to_string(lines.size()) + " lines");
 
   // ---- sections
   struct atom_row {

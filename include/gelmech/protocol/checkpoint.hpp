@@ -261,6 +261,15 @@ checkpoint_data<Consolidation> read_checkpoint(const std::string& path, const sc
           !std::isfinite(p.f[3 * i + k]) || !std::isfinite(p.torque[3 * i + k]))
         rd.fail("has particle " + std::to_string(p.id[i]) + " with a position, velocity or force that is not finite");
   }
+  // Positions near the run's box: the kernel wraps periodic coordinates into it at neighbour-list rebuilds, so
+  // between rebuilds one may have left it by up to half a skin; more than a box length outside, no run goes.
+  const dem::box<double> run_box = scene_box(sc);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!(p.x[3 * i + k] >= run_box.lo[k] - run_box.length(k) &&
+            p.x[3 * i + k] <= run_box.hi[k] + run_box.length(k)))
+        rd.fail("has particle " + std::to_string(p.id[i]) + " outside the run's box (coordinate " +
+                std::to_string(k) + " = " + gelmech::detail::format_value(p.x[3 * i + k]) + ")");
   if (free_particles != sc.n)
     rd.fail("holds " + std::to_string(free_particles) + " free particles, the scene " + std::to_string(sc.n));
   for (const auto& r : st.contacts) {
