@@ -110,7 +110,12 @@ def read_table(folder, name):
         raise DataError("%s: no such file" % path)
     try:
         with open(path, newline="", encoding="utf-8") as f:
-            lines = list(csv.reader(f))
+            raw = f.read().splitlines(keepends=True)
+        # '#' lines above the header carry provenance (the accuracy preset and its bounds): not data.
+        skipped = 0
+        while skipped < len(raw) and raw[skipped].startswith("#"):
+            skipped += 1
+        lines = list(csv.reader(raw[skipped:]))
     except (OSError, UnicodeDecodeError, csv.Error) as e:
         raise DataError("%s: cannot be read as CSV: %s" % (path, e))
     if not lines or not any(c.strip() for c in lines[0]):
@@ -121,7 +126,7 @@ def read_table(folder, name):
         raise DataError("%s: header lacks column(s) %s (header: %s)" % (path, ", ".join(missing), ",".join(header)))
     index = {c: i for i, c in enumerate(header)}
     rows = []
-    for lineno, cells in enumerate(lines[1:], start=2):
+    for lineno, cells in enumerate(lines[1:], start=2 + skipped):
         if not any(c.strip() for c in cells):
             continue  # blank line
         if len(cells) != len(header):

@@ -6,6 +6,7 @@ add_executable(gelmech-consolidate consolidate.cpp run_seed.cpp run_reff.cpp run
 target_link_libraries(gelmech-consolidate PRIVATE gelmech::protocol CLI11::CLI11)
 find_package(Threads REQUIRED)
 target_link_libraries(gelmech-consolidate PRIVATE Threads::Threads)
+# The figure script, found from the build tree; --plot-script overrides it.
 # The figure script: next to an installed program at <bin>/../share/gelmech (the path from the binary folder to the
 # data folder, as installed), else in this source tree; --plot-script overrides both.
 file(RELATIVE_PATH gelmech_bin_to_data /gelmech-prefix/${CMAKE_INSTALL_BINDIR}
@@ -36,6 +37,9 @@ add_test(NAME examples/test_knobs_tiny
           --set n=200 --set "phi_targets=[0.2,0.26]" --set max_test_strain=0.006 --set probe_every=2
           --out ${CMAKE_CURRENT_BINARY_DIR}/test_knobs_tiny)
 set_tests_properties(examples/test_knobs_tiny PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*tests.csv" TIMEOUT 300)
+add_test(NAME examples/consolidate_accuracy
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/accuracy)
+set_tests_properties(examples/consolidate_accuracy PROPERTIES PASS_REGULAR_EXPRESSION "all accuracy checks passed" TIMEOUT 300)
 if(GELMECH_INSTALL)
   # The installed programs run from an unrelated prefix and find the installed figure script.
   add_test(NAME examples/installed_programs

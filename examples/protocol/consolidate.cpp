@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"gelmech-consolidate: the seed's consolidation experiment (flocculation, stepwise compression and\n"
                "decompression at each target phi, the structural analyses) with CSV/JSON/figure/snapshot results"};
-  std::string preset = "default", scene_file, out = "results",
+  std::string preset = "default", accuracy_name = "balanced", scene_file, out = "results",
               plot_script = default_data_file(GELMECH_INSTALLED_PLOT_SCRIPT, GELMECH_PLOT_SCRIPT);
   std::vector<std::string> overrides;
   std::vector<double> F0s{0.005, 0.025};
@@ -181,6 +181,11 @@ int main(int argc, char** argv) {
   bool resume = false, no_figures = false, keep_work = false, print_scene = false;
   app.add_option("--preset", preset, "default (reduced N, ~3 min on 2 cores) or paper (N = 20000, 30x30x200 D)")
       ->check(CLI::IsMember({"default", "paper"}))
+      ->capture_default_str();
+  app.add_option("--accuracy", accuracy_name,
+                 "numerical accuracy: fast, balanced or accurate (docs/accuracy.md: each one's measured error; a "
+                 "knob changed by --scene or --set makes the run custom)")
+      ->check(CLI::IsMember({"fast", "balanced", "accurate"}))
       ->capture_default_str();
   app.add_option("--scene", scene_file, "JSON scene file (keys as in --print-scene) applied over the preset");
   app.add_option("--set", overrides, "override one scene parameter, key=value (repeatable), e.g. --set n=2000");
@@ -209,10 +214,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    // The scene: preset, then the file, then --set; which keys were stated explicitly decides the attraction's
-    // one source of truth below.
+    // The scene: preset, then the accuracy preset's knobs, then the file, then --set; which keys were stated
+    // explicitly decides the attraction's one source of truth below.
     std::set<std::string> stated;
     protocol::scene base = preset == "paper" ? protocol::paper_preset() : protocol::scene{};
+    protocol::apply_accuracy(base, protocol::accuracy_from(accuracy_name));
     if (!scene_file.empty()) base = protocol::read_scene_file(scene_file, base, &stated);
     for (const auto& kv : overrides) protocol::apply_override(base, kv, &stated);
     if (seeds < 1) throw_invalid_argument("gelmech-consolidate", "--seeds", seeds, "must be >= 1");
@@ -289,6 +295,7 @@ int main(int argc, char** argv) {
                  static_cast<long long>(s0.n), s0.box_side(), s0.initial_gap());
     for (double p : s0.phi_targets) std::fprintf(stderr, " %g", p);
     std::fprintf(stderr, ", rolling %s, Brownian %s\n", protocol::to_string(s0.rolling), s0.brownian ? "on" : "off");
+    std::fprintf(stderr, "gelmech-consolidate: %s\n", protocol::describe_accuracy(s0).c_str());
     if (resume)
       for (const auto& l : labels)
         if (!fs::exists(work / l / "checkpoint.bin"))
@@ -380,6 +387,7 @@ int main(int argc, char** argv) {
       if (r.properties.phi_gel_found) std::printf("phi_gel = %.4f", r.properties.phi_gel);
       std::printf("\n");
     }
+    std::printf("%s\n", protocol::describe_accuracy(scenes.front()).c_str());
     if (!figures && !no_figures) return exit_figures_failed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -185,12 +185,16 @@ def summarize(rows):
         o["systematic"] = (math.sqrt(max(0.0, o["rms"] ** 2 - o["noise"] ** 2))
                            if o["rms"] is not None and o["noise"] is not None else o["rms"])
         o["bias"] = sum(o["d"]) / n if n else None
+        # The pooled shift and its standard error (states are independent runs): the most sensitive test of a
+        # systematic error of one sign; bias_z = bias / bias_se.
+        o["bias_se"] = math.sqrt(sum(x * x for x in o["se"])) / n if n and len(o["se"]) == n else None
+        o["bias_z"] = o["bias"] / o["bias_se"] if o["bias_se"] else None
         o["median_scatter"] = sorted(o["scatter"])[len(o["scatter"]) // 2] if o["scatter"] else None
         del o["scatter"], o["d"], o["se"]
     return out
 
 
-def plots(out_dir, variants, summaries, costs, reference):
+def plots(out_dir, variants, summaries, costs, reference, floor=None):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -204,26 +208,45 @@ def plots(out_dir, variants, summaries, costs, reference):
         scat = []
         for v in variants:
             s = summaries[v].get(name)
-            if s is None or costs[v]["seconds_per_run"] <= 0:
+            if s is None or not costs[v]["steps_per_run"]:
                 continue
-            err = (s["systematic"] or 0.0) * (1 if name.startswith("b_") else 100)
+            # Cost: particle-steps per run, deterministic (wall seconds on a shared machine are not; they are in
+            # costs.csv and the table).
+            x = costs[v]["steps_per_run"] * (costs[v]["particles"] or 1)
+            err = (s["rms"] or 0.0) * (1 if name.startswith("b_") else 100)
             grp = variants[v].get("group", "")
             marker = {"reference": "*", "convergence": "s", "physics": "^", "scale": "D"}.get(grp, "o")
-            ax.scatter(costs[v]["seconds_per_run"], max(err, 1e-3), marker=marker, s=36, zorder=3)
-            ax.annotate(v, (costs[v]["seconds_per_run"], max(err, 1e-3)), fontsize=6, xytext=(3, 2),
+            ax.scatter(x, max(err, 1e-3), marker=marker, s=36, zorder=3)
+            ax.annotate(v, (x, max(err, 1e-3)), fontsize=6, xytext=(3, 2),
                         textcoords="offset points")
             if s["median_scatter"] is not None:
                 scat.append(s["median_scatter"] * (1 if name.startswith("b_") else 100))
         if scat:
             sc = sorted(scat)[len(scat) // 2]
             ax.axhline(sc, color="0.5", ls="--", lw=1)
-            ax.text(ax.get_xlim()[0], sc, " seed scatter (median)", va="bottom", fontsize=7, color="0.4")
+            ax.text(ax.get_xlim()[0], sc, " seed scatter of one run (median)", va="bottom", fontsize=7, color="0.4")
+            # Two decorrelated means of n seeds differ by sqrt(2/n) seed scatters: what chaos alone gives a variant
+            # whose runs no longer follow the reference's.
+            n = max(1, int(round(costs[reference]["runs"] / 2)))
+            ax.axhline(sc * math.sqrt(2.0 / n), color="tab:blue", ls="-.", lw=0.8)
+            ax.text(ax.get_xlim()[0], sc * math.sqrt(2.0 / n), " two decorrelated %d-seed means" % n, va="top",
+                    fontsize=7, color="tab:blue")
+        ref_x = costs[reference]["steps_per_run"] * (costs[reference]["particles"] or 1)
+        ax.axvline(ref_x, color="k", lw=0.8)
+        ax.text(ref_x, ax.get_ylim()[1], " %s" % reference, va="top", ha="right", fontsize=7, rotation=90)
+        fl = floor.get(name) if floor else None
+        if fl:
+            fl *= 1 if name.startswith("b_") else 100
+            ax.axhline(fl, color="tab:red", ls=":", lw=1)
+            ax.text(ax.get_xlim()[0], fl, " round-off floor (skin variants against default)", va="top", fontsize=7,
+                    color="tab:red")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time per run [s] (one core, 2 runs in parallel on 2 cores)")
-        ax.set_ylabel(("systematic error of %s [absolute]" if name.startswith("b_") else
-                       "systematic error of %s, rms over states [%%]") % name)
-        ax.set_title("%s: error against cost (reference: %s)" % (name, reference), fontsize=9)
+        ax.set_xlabel("cost: particle-steps per run (wall time = this x ns per particle-step)")
+        ax.set_ylabel(("difference of %s from the reference, rms over states [absolute]" if name.startswith("b_") else
+                       "difference of %s from the reference, rms over states [%%]") % name)
+        ax.set_title("%s: difference from %s against cost (N = 1000, both F0, paired seeds)" % (name, reference),
+                     fontsize=9)
         ax.grid(True, which="both", lw=0.3, alpha=0.5)
         path = os.path.join(out_dir, "pareto_%s.png" % name)
         fig.savefig(path, dpi=110, bbox_inches="tight")
@@ -253,7 +276,8 @@ def main():
     ap.add_argument("--spec", default=os.path.join(HERE, "variants.json"))
     ap.add_argument("--noise", default="skin_0.15,skin_0.6",
                     help="variants whose only effect is round-off (the neighbour skin changes the summation order, not "
-                         "the physics): their differences from the reference are chaos alone, the noise floor")
+                         "the physics): their differences from --noise-base are chaos alone, the round-off floor")
+    ap.add_argument("--noise-base", default="default", help="the variant the --noise variants differ from")
     ap.add_argument("--no-plots", action="store_true")
     a = ap.parse_args()
     with open(a.spec, encoding="utf-8") as f:
@@ -277,12 +301,17 @@ def main():
         all_rows += rows
         summaries[n] = summarize(rows)
         flips[n] = fl
-    # The noise floor: per quantity, the rms over states of the round-off-only variants' differences.
-    noise_names = [n for n in a.noise.split(",") if n in summaries]
+    # The round-off floor: per quantity, the rms over states of the round-off-only variants' differences from the
+    # run they differ from in round-off only (--noise-base, the shipped defaults): how far chaos carries a
+    # perturbation of the last bit through a whole run. A knob's difference from the reference is compared with it
+    # (above_floor) and with the statistical noise of its own paired differences (systematic).
+    noise_names = [n for n in a.noise.split(",") if n in data and n != a.noise_base]
     floor = {}
-    for q in [x for x, _ in QUANTITIES] + [x for x, _ in EXPONENTS]:
-        vals = [summaries[n][q]["rms"] for n in noise_names if q in summaries[n] and summaries[n][q]["rms"] is not None]
-        floor[q] = math.sqrt(sum(v * v for v in vals) / len(vals)) if vals else None
+    if a.noise_base in data and noise_names:
+        noise_sm = {n: summarize(compare(data[a.noise_base], data[n])[0]) for n in noise_names}
+        for q in [x for x, _ in QUANTITIES] + [x for x, _ in EXPONENTS]:
+            vals = [noise_sm[n][q]["rms"] for n in noise_names if q in noise_sm[n] and noise_sm[n][q]["rms"] is not None]
+            floor[q] = math.sqrt(sum(v * v for v in vals) / len(vals)) if vals else None
     for n, sm in summaries.items():
         for q, o in sm.items():
             fl = floor.get(q)
@@ -310,10 +339,12 @@ def main():
         json.dump({"reference": a.reference, "noise_variants": noise_names, "noise_floor": floor,
                    "variants": {n: groups[n] for n in present}, "costs": costs,
                    "summaries": summaries, "classification_changes": flips}, f, indent=1, default=str)
-    figs = [] if a.no_plots else plots(a.out, {n: groups[n] for n in summaries}, summaries, costs, a.reference)
+    figs = [] if a.no_plots else plots(a.out, {n: groups[n] for n in summaries}, summaries, costs, a.reference,
+                                        floor)
     # Markdown.
     names = [q for q, _ in QUANTITIES] + [q for q, _ in EXPONENTS]
-    lines = ["| variant | group | steps/run | s/run | cost vs ref | " + " | ".join(names) + " | gelled flips |",
+    bias_cells = {}
+    lines = ["| variant | group | steps/run | s/run | steps vs ref | " + " | ".join(names) + " | gelled flips |",
              "|---" * (6 + len(names)) + "|"]
     rc = costs[a.reference]
     lines.append("| **%s** | reference | %.3g | %.0f | 1 | %s | |" % (
@@ -329,14 +360,19 @@ def main():
                 cells.append("–")
                 continue
             scale = 1 if q.startswith("b_") else 100
-            cell = ("%.2f" if q.startswith("b_") else "%.1f") % (scale * o["rms"])
-            if o["above_floor"] is not None and n not in noise_names:
-                cell += " (%.1f)" % o["above_floor"]
+            f = "%.2f" if q.startswith("b_") else "%.1f"
+            cell = f % (scale * o["rms"])
+            if o["systematic"] is not None:
+                cell += (" (" + f + ")") % (scale * o["systematic"])
             cells.append(cell)
+            b = o.get("bias_z")
+            bias_cells.setdefault(n, []).append(
+                "–" if o["bias"] is None else (("%+.2f" if q.startswith("b_") else "%+.1f") % (scale * o["bias"]) +
+                                               ("" if b is None else " (%+.1fσ)" % b)))
         c = costs[n]
         lines.append("| %s | %s | %.3g | %.0f | %.2f | %s | %d |" % (
             n, groups[n].get("group", ""), c["steps_per_run"], c["seconds_per_run"],
-            c["seconds_per_run"] / rc["seconds_per_run"], " | ".join(cells), len(flips[n])))
+            c["steps_per_run"] / rc["steps_per_run"], " | ".join(cells), len(flips[n])))
     def row(label, values):
         return "| %s | | | | | %s | |" % (label, " | ".join(
             "–" if values.get(q) is None else (("%.2f" if q.startswith("b_") else "%.1f") %
@@ -346,10 +382,16 @@ def main():
         vals = [summaries[n][q]["median_scatter"] for n in summaries if q in summaries[n] and
                 summaries[n][q]["median_scatter"] is not None]
         ref_scatter[q] = vals[0] if vals else None
-    scat = [row("noise floor (rms of %s)" % ", ".join(noise_names), floor),
+    scat = [row("round-off floor (rms of %s against %s)" % (", ".join(noise_names), a.noise_base), floor),
             row("seed scatter of one run (reference, median over states)", ref_scatter)]
+    bias = ["", "| variant | " + " | ".join(names) + " |", "|---" * (1 + len(names)) + "|"]
+    for n in present:
+        if n in bias_cells:
+            bias.append("| %s | %s |" % (n, " | ".join(bias_cells[n])))
     with open(os.path.join(a.out, "tables.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines + scat) + "\n")
+    with open(os.path.join(a.out, "bias.md"), "w", encoding="utf-8") as f:
+        f.write("\n".join(bias[1:]) + "\n")
     print("report: %d variants against %s; wrote %s (%d figures)" % (len(present) - 1, a.reference, a.out, len(figs)))
     return 0
 

@@ -17,6 +17,7 @@
 #include "gelmech/io/csv.hpp"
 #include "gelmech/io/owned_directory.hpp"
 #include "gelmech/io/vtk.hpp"
+#include "gelmech/protocol/accuracy.hpp"
 #include "gelmech/protocol/evaluate.hpp"
 #include "gelmech/protocol/run_output.hpp"
 #include "gelmech/theory/yield_stress.hpp"
@@ -85,6 +86,30 @@ inline bool is_unmarked_results_folder(const std::filesystem::path& dir) {
   return !j.is_discarded() && j.is_object() && j.contains("gelmech_version");
 }
 
+/// The accuracy of a run's results as JSON: the preset its knobs amount to and, for a preset, the bounds the
+/// accuracy study measured for it (per quantity rms and largest difference from `accurate`, and the chaos floor).
+inline nlohmann::json accuracy_json(const scene& sc) {
+  nlohmann::json j;
+  const accuracy a = accuracy_of(sc);
+  j["preset"] = to_string(a);
+  j["description"] = describe_accuracy(sc);
+  const accuracy_bounds* b = bounds_of(a);
+  if (b == nullptr) {
+    j["bounds"] = nullptr;
+    return j;
+  }
+  j["study"] = b->study;
+  j["cost_vs_accurate"] = b->cost_vs_accurate;
+  nlohmann::json q = nlohmann::json::object();
+  for (const auto& x : b->quantities)
+    q[x.quantity] = {{"relative", x.relative},         {"rms", detail::num(x.rms)},
+                     {"systematic", detail::num(x.systematic)}, {"bias", detail::num(x.bias)},
+                     {"bias_se", detail::num(x.bias_se)},      {"max_abs", detail::num(x.max_abs)},
+                     {"shifted", x.shifted()}};
+  j["bounds"] = q;
+  return j;
+}
+
 /// Writes the tables, the summary and the snapshots into dir (an existing, empty staging directory), and marks it as
 /// a folder gelmech made (io::mark_owned), so a later study may replace it.
 inline void write_study(const std::filesystem::path& dir, const std::vector<study_run>& runs,
@@ -123,6 +148,7 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
     js["derived"] = {{"L", o.side}, {"H0", sc.initial_gap()}, {"V0", o.wall_speed}, {"kT", o.kT}, {"dt", o.dt},
                      {"dt_critical", o.dt_critical}, {"critical_mode", o.critical_mode},
                      {"gilabert_number", sc.gilabert_number()}, {"particles_total", o.particles}};
+    js["accuracy"] = accuracy_json(sc);
     js["seconds"] = o.seconds;
     js["steps"] = o.steps;
     js["resumed_at_target"] = o.resumed_at;
@@ -232,6 +258,22 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   }
   for (auto it = extra_summary.begin(); extra_summary.is_object() && it != extra_summary.end(); ++it)
     summary[it.key()] = it.value();
+  // The accuracy of the results, in the summary and above the header of every table: one line if every run has
+  // the same preset, else one per run.
+  std::vector<std::string> accuracy_lines;
+  for (const auto& r : runs) {
+    const std::string line = describe_accuracy(r.output.parameters);
+    if (std::find(accuracy_lines.begin(), accuracy_lines.end(), line) == accuracy_lines.end())
+      accuracy_lines.push_back(line);
+  }
+  if (accuracy_lines.size() > 1) {
+    accuracy_lines.clear();
+    for (const auto& r : runs) accuracy_lines.push_back(r.label + ": " + describe_accuracy(r.output.parameters));
+  }
+  if (!runs.empty()) summary["accuracy"] = accuracy_lines.size() == 1 ? accuracy_json(runs.front().output.parameters)
+                                                                     : nlohmann::json(accuracy_lines);
+  for (csv_table* t : {&props, &ss, &zd, &fits, &curve, &agg, &costs})
+    for (const auto& line : accuracy_lines) t->comment(line);
   props.save(dir / "properties.csv");
   ss.save(dir / "stress_strain.csv");
   zd.save(dir / "contact_numbers.csv");
