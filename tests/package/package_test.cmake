@@ -43,6 +43,18 @@ elseif(STEP STREQUAL "find_package" OR STEP STREQUAL "add_subdirectory")
   run(${CMAKE_COMMAND} --build ${bin})
   run(${bin}/consumer)
   message("${last_output}")
+elseif(STEP STREQUAL "tutorial")
+  # docs/tutorial.md's own project, against the installed package (step 5 of the tutorial).
+  set(bin ${WORK}/tutorial)
+  file(REMOVE_RECURSE ${bin})
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/tutorial/my_gel -B ${bin} -G ${GENERATOR}
+      -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build ${bin})
+  run(${bin}/my_gel)
+  if(NOT last_output MATCHES "settled overlap 0.0250000")
+    message(FATAL_ERROR "the tutorial's program printed '${last_output}'")
+  endif()
+  message("${last_output}")
 elseif(STEP STREQUAL "pkg_config")
   # pkgconf (Debian's pkg-config) on the installed files alone: each resolves its Requires, its include folder is
   # the installed one, and a DEM program built from nothing but `pkgconf --cflags --libs gelmech-dem` steps.
