@@ -179,7 +179,8 @@ int main(int argc, char** argv) {
   int seeds = 1, jobs = 2;
   std::size_t stop_after = 0;
   bool resume = false, no_figures = false, keep_work = false, print_scene = false;
-  app.add_option("--preset", preset, "default (reduced N, ~3 min on 2 cores) or paper (N = 20000, 30x30x200 D)")
+  app.add_option("--preset", preset,
+                 "default (reduced N, ~1 min on 2 cores) or paper (N = 20000, 30x30x200 D, ~30 min at --accuracy fast)")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
   app.add_option("--accuracy", accuracy_name,
