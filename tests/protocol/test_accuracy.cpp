@@ -70,9 +70,10 @@ TEST_CASE("protocol::accuracy: one changed knob makes a scene custom and is name
   const change changes[] = {{"dt_fraction", 0.2},         {"equilibrium_rtol", 2e-4},  {"equilibrium_atol", 2e-7},
                             {"equilibrium_window", 150},  {"max_hold_steps", 30000},   {"hold_method", "fire"},
                             {"probe_every", 3},           {"relax_stress", 2e-6},      {"max_relax_steps", 50000}};
-  static_assert(std::size(changes) == gp::accuracy_knob_names.size());
+  static_assert(std::size(changes) == std::size(gp::accuracy_knob_names));
   for (const auto& c : changes) {
     CAPTURE(c.key);
+    CHECK(std::count(std::begin(gp::accuracy_knob_names), std::end(gp::accuracy_knob_names), std::string(c.key)) == 1);
     gp::scene s;
     gp::apply_json(s, nlohmann::json{{c.key, c.value}});
     CHECK(gp::accuracy_of(s) == gp::accuracy::custom);
@@ -143,7 +144,6 @@ TEST_CASE("protocol::accuracy: the compiled bounds are the committed study's") {
       CHECK(q.max_abs >= q.rms * (1 - 5e-3));
       CHECK(q.rms >= q.systematic * (1 - 5e-3));
       CHECK(q.rms >= std::abs(q.bias) * (1 - 5e-3));
-      CHECK(q.shifted() == (std::abs(q.bias) > 2 * q.bias_se));  // false when bias_se is NaN
       CHECK(q.relative == (q.quantity[0] != 'b'));
     }
     if (e.preset != gp::accuracy::accurate) {

@@ -40,30 +40,32 @@ inline accuracy accuracy_from(const std::string& name) {
 }
 
 /// The knobs a preset sets: every scene key that changes how exactly the experiment is computed and not what it
-/// computes. `balanced` is the scene's defaults (the default study is a balanced run).
+/// computes. `balanced` is the scene's defaults (the default study is a balanced run). One list, as
+/// GELMECH_SCENE_FIELDS: the struct, the names, apply_accuracy and knobs_differing all follow from it.
+#define GELMECH_ACCURACY_KNOBS(X)                                                                               \
+  X(double, dt_fraction) X(double, equilibrium_rtol) X(double, equilibrium_atol) X(int, equilibrium_window)    \
+  X(int, max_hold_steps) X(const char*, hold_method) X(int, probe_every) X(double, relax_stress)              \
+  X(int, max_relax_steps)
+
 struct accuracy_knobs {
-  double dt_fraction;
-  double equilibrium_rtol;
-  double equilibrium_atol;
-  int equilibrium_window;
-  int max_hold_steps;
-  const char* hold_method;
-  int probe_every;
-  double relax_stress;
-  int max_relax_steps;
+#define GELMECH_X(type, f) type f;
+  GELMECH_ACCURACY_KNOBS(GELMECH_X)
+#undef GELMECH_X
 };
 
-/// The names of accuracy_knobs' fields, as scene keys (for messages: which knob made a scene custom).
-inline constexpr std::array<const char*, 9> accuracy_knob_names{
-    "dt_fraction",  "equilibrium_rtol", "equilibrium_atol", "equilibrium_window", "max_hold_steps",
-    "hold_method",  "probe_every",      "relax_stress",     "max_relax_steps"};
+/// The knobs' names, as scene keys (for messages: which knob made a scene custom).
+inline constexpr const char* accuracy_knob_names[] = {
+#define GELMECH_X(type, f) #f,
+    GELMECH_ACCURACY_KNOBS(GELMECH_X)
+#undef GELMECH_X
+};
 
 inline accuracy_knobs knobs_of(accuracy a) {
   const scene d;
   switch (a) {
     // The study's converged reference: half the default time step, ten times tighter holds and free-wall
-    // relaxation, holds five times longer at most (tightening each once more moved no quantity beyond the
-    // chaos floor: docs/accuracy.md, "Why accurate is converged").
+    // relaxation, holds five times longer at most (tightening each once more shifted no quantity beyond one run's
+    // seed scatter: docs/accuracy.md, "Why accurate is converged").
     case accuracy::accurate: return {0.125, 1e-5, 1e-8, d.equilibrium_window, 100000, "damped", d.probe_every,
                                      1e-7, 100000};
     case accuracy::balanced:
@@ -83,33 +85,19 @@ inline accuracy_knobs knobs_of(accuracy a) {
 /// Sets the preset's knobs in s; everything else is left as it is.
 inline void apply_accuracy(scene& s, accuracy a) {
   const accuracy_knobs k = knobs_of(a);
-  s.dt_fraction = k.dt_fraction;
-  s.equilibrium_rtol = k.equilibrium_rtol;
-  s.equilibrium_atol = k.equilibrium_atol;
-  s.equilibrium_window = k.equilibrium_window;
-  s.max_hold_steps = k.max_hold_steps;
-  s.hold_method = k.hold_method;
-  s.probe_every = k.probe_every;
-  s.relax_stress = k.relax_stress;
-  s.max_relax_steps = k.max_relax_steps;
+#define GELMECH_X(type, f) s.f = k.f;
+  GELMECH_ACCURACY_KNOBS(GELMECH_X)
+#undef GELMECH_X
 }
 
 /// The knobs of s that differ from preset a's (empty: s is an `a` scene).
 inline std::vector<std::string> knobs_differing(const scene& s, accuracy a) {
   const accuracy_knobs k = knobs_of(a);
   std::vector<std::string> out;
-  auto check = [&](bool same, const char* name) {
-    if (!same) out.emplace_back(name);
-  };
-  check(s.dt_fraction == k.dt_fraction, "dt_fraction");
-  check(s.equilibrium_rtol == k.equilibrium_rtol, "equilibrium_rtol");
-  check(s.equilibrium_atol == k.equilibrium_atol, "equilibrium_atol");
-  check(s.equilibrium_window == k.equilibrium_window, "equilibrium_window");
-  check(s.max_hold_steps == k.max_hold_steps, "max_hold_steps");
-  check(s.hold_method == k.hold_method, "hold_method");
-  check(s.probe_every == k.probe_every, "probe_every");
-  check(s.relax_stress == k.relax_stress, "relax_stress");
-  check(s.max_relax_steps == k.max_relax_steps, "max_relax_steps");
+#define GELMECH_X(type, f) \
+  if (!(s.f == k.f)) out.emplace_back(#f);
+  GELMECH_ACCURACY_KNOBS(GELMECH_X)
+#undef GELMECH_X
   return out;
 }
 
