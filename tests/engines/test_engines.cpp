@@ -249,3 +249,12 @@ TEST_CASE("engines::wall_layer: spheres on a frozen wall layer") { check_scene("
 TEST_CASE("engines::cluster: 50 spheres, periodic x-y, frozen and moving wall layers") { check_scene("cluster"); }
 TEST_CASE("engines::cluster_F0: the seed's model (F0 table, k_R = 4 k_t) in LAMMPS") { check_scene("cluster_F0"); }
 TEST_CASE("engines::pair_F0: an attractive pair settles at F0/k_n (LAMMPS table)") { check_scene("pair_F0"); }
+// Every coefficient distinct (k_n, k_t, gamma_n, gamma_t, mu, mu_r and in LAMMPS k_R, gamma_R, mu_R), two radii
+// and masses != 1: a law that swaps two coefficients or mixes up R_i, R_j, R_eff, m_eff fails these (the equal-sphere
+// scenes above, with k_n = k_t, gamma_n = gamma_t, mu = mu_r, D = 1, m ~ 1, do not see it).
+TEST_CASE("engines::oblique_distinct: big and small sphere, distinct coefficients, three contacts") {
+  check_scene("oblique_distinct");
+}
+TEST_CASE("engines::cluster_distinct: two sizes, periodic x-y, walls, gravity, distinct coefficients") {
+  check_scene("cluster_distinct");
+}

@@ -10,6 +10,9 @@ usage: check_physics.py [--dir DIR] [--verbose]
   sliding      |F_t| vs mu |F_n| in every contact step (F_n incl. damping; pair force = total - spring)
   rolling_cap  rolling torque vs its cap  mu_r R_eff |F_n|  (LIGGGHTS epsd2)  /  muR R_eff |F_n| (LAMMPS sds)
                and the untouched twist (torsion is not resisted by either model)
+  oblique_distinct  unequal radii, every coefficient distinct: Coulomb cap mu |F_n| and rolling cap
+               mu_r R_eff |F_n| (muR R_eff |F_n|) hold, both are reached (counted), and the torque on the small sphere
+               is the tangential force's with lever R_2 - delta/2 minus the rolling torque on the big one
   all          Newton's third law of the stored totals (two-body scenes), fix move linear exactness
   lig vs lmp   largest difference between the two engines on the same scene
 Exit 0 when every check passes. Standard library only.
@@ -72,7 +75,7 @@ def pair_decomp(s, a, n, fr):
         F = [F[k] - K * (x2[k] - x1[k]) for k in range(3)]
     Fn = dot(F, en)
     Ft = [F[k] - Fn * en[k] for k in range(3)]
-    delta = 1.0 - r
+    delta = 0.5 * (s["particles"][0]["diameter"] + s["particles"][1]["diameter"]) - r   # radsum - r
     return en, F, Fn, Ft, delta, r1, r2
 
 
@@ -242,8 +245,46 @@ def rolling(rep, d):
                   (e, "mu_r" if e == "liggghts" else "muR", worst, atcap, s["nsteps"] + 1, w1x0))
 
 
+def oblique_distinct(rep, d):
+    """Two radii: the caps use R_eff = R1 R2/(R1 + R2), the tangential torque levers R_i - delta/2 (docs 4.18, 5.16-17).
+    Counts the steps at each cap: a scene that never reaches the Coulomb (rolling) cap cannot see a wrong mu (mu_r)."""
+    sc = "oblique_distinct"
+    for e in ("liggghts", "lammps"):
+        s, a, n = load(d, sc, e)
+        c = s["contact"][e]
+        R1, R2 = (0.5 * p["diameter"] for p in s["particles"])
+        reff = R1 * R2 / (R1 + R2)
+        mu, mur = c["mu"], (c["mu_r"] if e == "liggghts" else c["muR"])
+        pairs = load_pairs(d, sc) if e == "liggghts" else None
+        nc = slide = roll = 0
+        worst_t = worst_r = worst_lever = 0.0
+        tscale = max(norm(row(a, n, fr, k)[13:16]) for fr in range(s["nsteps"] + 1) for k in range(2))
+        for fr in range(1, s["nsteps"] + 1):
+            en, F, Fn, Ft, delta, r1, r2 = pair_decomp(s, a, n, fr)
+            if delta <= 0:
+                continue
+            nc += 1
+            tor = cross(en, Ft)
+            Mroll = [r1[13 + k] + (R1 - 0.5 * delta) * tor[k] for k in range(3)]     # T1 - tangential part
+            T2 = [-(R2 - 0.5 * delta) * tor[k] - Mroll[k] for k in range(3)]          # lever R2 - delta/2, -M_roll
+            worst_lever = max(worst_lever, norm(sub(T2, r2[13:16])) / tscale)
+            if e == "lammps":
+                rt = norm(Ft) / (mu * abs(Fn))                   # the capped force includes damping (5.11)
+            else:
+                rt = c["kt"] * norm(pairs[fr][10:13]) / (mu * abs(Fn))   # spring-only test (4.16)
+            rr = norm(Mroll) / (mur * reff * abs(Fn))
+            worst_t, worst_r = max(worst_t, rt), max(worst_r, rr)
+            slide += abs(rt - 1.0) < 1e-9
+            roll += abs(rr - 1.0) < 1e-9
+        rep.check(worst_t <= 1 + 1e-9 and worst_r <= 1 + 1e-9 and slide >= 10 and roll >= 10 and worst_lever < 1e-12,
+                  "distinct %-8s %s: %d contact steps, %d at the Coulomb cap (max %s/(mu|F_n|) = %.12f), %d at the "
+                  "rolling cap %s R_eff |F_n| with R_eff = %g (max ratio %.12f); T_2 = -(R_2 - delta/2) n x F_t - M_roll "
+                  "to %.1e of max |T|" % (e, sc, nc, slide, "|F_t|" if e == "lammps" else "k_t|shear|", worst_t, roll,
+                                          "mu_r" if e == "liggghts" else "muR", reff, worst_r, worst_lever))
+
+
 def newton3(rep, d):
-    for sc in ("headon", "oblique_spin", "sliding", "rolling_cap"):
+    for sc in ("headon", "oblique_spin", "sliding", "rolling_cap", "oblique_distinct"):
         for e in ("liggghts", "lammps"):
             s, a, n = load(d, sc, e)
             worst = 0.0
@@ -255,7 +296,8 @@ def newton3(rep, d):
 
 
 def fixmove(rep, d):
-    for sc, e in (("cluster", "liggghts"), ("cluster", "lammps"), ("cluster_F0", "lammps")):
+    for sc, e in (("cluster", "liggghts"), ("cluster", "lammps"), ("cluster_F0", "lammps"),
+                  ("cluster_distinct", "liggghts"), ("cluster_distinct", "lammps")):
         s, a, n = load(d, sc, e)
         worst = 0.0
         for k, p in enumerate(s["particles"]):
@@ -271,7 +313,8 @@ def fixmove(rep, d):
 
 def engines_diff(rep, d):
     groups = [("x", (1, 2, 3)), ("v", (4, 5, 6)), ("w", (7, 8, 9)), ("f", (10, 11, 12)), ("t", (13, 14, 15))]
-    for sc in ("headon", "oblique_spin", "sliding", "rolling_cap", "wall_layer", "cluster"):
+    for sc in ("headon", "oblique_spin", "sliding", "rolling_cap", "wall_layer", "cluster", "oblique_distinct",
+               "cluster_distinct"):
         s, a, n = load(d, sc, "liggghts")
         _, b, _ = load(d, sc, "lammps")
         parts = []
@@ -290,7 +333,7 @@ def main():
     ap.add_argument("--dir", default=HERE)
     a = ap.parse_args()
     rep = Report()
-    for fn in (headon, pair_f0, sliding, rolling, newton3, fixmove, engines_diff):
+    for fn in (headon, pair_f0, sliding, rolling, oblique_distinct, newton3, fixmove, engines_diff):
         fn(rep, a.dir)
     print("\n".join(rep.lines))
     total = sum(1 for l in rep.lines if l.startswith(("PASS", "FAIL")))

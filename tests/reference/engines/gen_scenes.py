@@ -26,6 +26,19 @@ LIG = {"kn": 1.0, "kt": 1.0, "gamman": 0.5, "gammat": 0.5, "mu": 0.5, "mu_r": 0.
 LMP = {"kn": 1.0, "damp": 0.5, "kt": 1.0, "xgammat": 1.0, "mu": 0.5,
        "kR": 1.0, "gammaR": 0.0, "muR": 0.5, "F0": 0.0}
 
+# The "distinct" scenes: every coefficient differs from every other one (and from 1), so that swapping two of them
+# in a law (gamma_t for gamma_n, mu for mu_r, k_n for k_t, ...) changes the trajectory. The equal-sphere scenes
+# above set k_n = k_t, gamma_n = gamma_t, mu = mu_r, D = 1, m ~ 1 and no rolling damping, which hides such swaps.
+# LIGGGHTS' epsd2 has no rolling stiffness or damping of its own (k_r = k_t R_eff^2, docs/engines.md 4.23).
+LIG_DISTINCT = {"kn": 1.3, "kt": 0.55, "gamman": 0.37, "gammat": 0.23, "mu": 0.31, "mu_r": 0.17,
+                "contact_distance_factor": 1.05}
+# LAMMPS: gamma_t = xgammat*damp = 0.2294; rolling sds with its own stiffness kR and damping gammaR.
+LMP_DISTINCT = {"kn": 1.3, "damp": 0.37, "kt": 0.55, "xgammat": 0.62, "mu": 0.31,
+                "kR": 0.83, "gammaR": 0.071, "muR": 0.17, "F0": 0.0}
+# two particle sizes and densities (m = 1.538 and 0.617, neither 1; R_eff = 0.24, m_eff = 0.440 for a mixed pair)
+D_BIG, RHO_BIG = 1.2, 1.7
+D_SMALL, RHO_SMALL = 0.8, 2.3
+
 
 def engine_mass(diameter, density):
     """Mass exactly as both engines compute it from read_data's diameter and density (see docs/engines.md):
@@ -211,6 +224,82 @@ def scenes():
                     "oscillating)", 2000, lo, hi, per, ["lammps"],
                     [particle(1, (-0.4995, 0.0, 0.0), w=(0.0, 0.0, 0.05)),
                      particle(2, (0.4995, 0.0, 0.0), w=(0.0, 0.0, -0.05))], lmp=lmp_p))
+    out += distinct_scenes()
+    return out
+
+
+def distinct_scenes():
+    """Scenes in which every contact coefficient is distinct, with two radii and masses != 1 (and rolling damping
+    in LAMMPS): they fail when a law swaps two coefficients or mixes up R_i, R_j, R_eff, m_eff."""
+    out = []
+    both = ["liggghts", "lammps"]
+    lo, hi, per = two_body_box()
+    big = dict(d=D_BIG, rho=RHO_BIG)
+    small = dict(d=D_SMALL, rho=RHO_SMALL)
+    contacts = dict(lig=LIG_DISTINCT, lmp=LMP_DISTINCT)
+
+    # oblique collision of a big and a small sphere, both spinning, held by the central spring so that they collide
+    # again after each contact (3 contacts in 600 steps; each slides and rolls at the cap near its start and end,
+    # where mu |F_n| and mu_r R_eff |F_n| are small, and sticks in between: replay.py --caps counts the steps).
+    spring = {"K": 0.08, "ids": [1, 2],
+              "note": "F_1 = K (x_2 - x_1), F_2 = -F_1: brings the pair back after each contact"}
+    out.append(base("oblique_distinct", "oblique collision of a big (D = 1.2, rho = 1.7) and a small (D = 0.8, "
+                    "rho = 2.3) sphere, impact parameter 0.35, closing speed 0.25, both spinning about all three "
+                    "axes; a central spring (K = 0.08) brings them back into contact (3 contacts); every contact "
+                    "coefficient distinct (LAMMPS: rolling damping gammaR)", 600, lo, hi, per, both,
+                    [particle(1, (-0.65, -0.2, 0.05), v=(0.15, 0.02, 0.0), w=(0.12, -0.08, 0.35), **big),
+                     particle(2, (0.5, 0.15, -0.05), v=(-0.1, 0.0, 0.01), w=(-0.3, 0.2, -0.15), **small)],
+                    spring=spring, **contacts))
+
+    # a small cluster of both sizes in a periodic x/y column: frozen bottom layer, moving top layer, gravity
+    seed = 20270114
+    rng = random.Random(seed)
+    a = 1.22                       # lattice spacing in x, y (big walls do not touch: 1.22 > D_BIG)
+    L = 3 * a                      # periodic box length 3.66 > cutghost = 2*0.6*1.05 + 0.25 = 1.51
+    nfree = 18
+    sizes = [big] * (nfree // 2) + [small] * (nfree - nfree // 2)
+    rng.shuffle(sizes)
+    jit = 0.04
+    z1, dz = 1.15, 1.1
+
+    def wrap(c):  # into [-L/2, L/2): exact for |c| < L (Sterbenz)
+        if c < -0.5 * L:
+            c += L
+        elif c >= 0.5 * L:
+            c -= L
+        return c
+
+    free = []
+    pid = 1
+    for k in range(2):
+        for iy in range(3):
+            for ix in range(3):
+                x = wrap(-a + a * ix + rng.uniform(-jit, jit))
+                y = wrap(-a + a * iy + rng.uniform(-jit, jit))
+                z = z1 + dz * k + rng.uniform(-jit, jit)
+                v = tuple(rng.uniform(-0.08, 0.08) for _ in range(3))
+                w = tuple(rng.uniform(-0.3, 0.3) for _ in range(3))
+                free.append(particle(pid, (x, y, z), v=v, w=w, **sizes[pid - 1]))
+                pid += 1
+    bottom, top = [], []
+    for iy in range(3):
+        for ix in range(3):
+            bottom.append(particle(pid, (-a + a * ix, -a + a * iy, 0.0), role="frozen", **big))
+            pid += 1
+    V0 = 0.02
+    ztop = z1 + dz + 1.15
+    for iy in range(2):
+        for ix in range(2):
+            top.append(particle(pid, (-0.25 * L + 0.5 * L * ix, -0.25 * L + 0.5 * L * iy, ztop), role="moving",
+                                move=(0.0, 0.0, -V0), **big))
+            pid += 1
+    desc = ("18 free spheres, 9 big (D = 1.2, rho = 1.7) and 9 small (D = 0.8, rho = 2.3) in random order on two "
+            "jittered 3x3 layers (spacing 1.22 in x, y, 1.1 in z, jitter +-0.04) in a periodic 3.66 x 3.66 column; "
+            "bottom: 3x3 frozen big spheres at z = 0, top: 2x2 big spheres moving down at V0 = 0.02; random "
+            "velocities (+-0.08) and spins (+-0.3), gravity 0.05 (-z); every contact coefficient distinct")
+    out.append(base("cluster_distinct", desc, 400, [-0.5 * L, -0.5 * L, -1.0], [0.5 * L, 0.5 * L, 6.0],
+                    [True, True, False], both, free + bottom + top, gravity=[0.0, 0.0, -0.05], seed=seed,
+                    **contacts))
     return out
 
 

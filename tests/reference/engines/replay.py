@@ -87,6 +87,8 @@ class Sim:
         self.rebuilds = []
         self.g = s["external"].get("gravity")
         self.spring = s["external"].get("pair_spring")
+        # per step (1..nsteps): contacts evaluated, of which at the Coulomb cap, at the rolling cap (--caps)
+        self.caps = []
 
     # ---------------------------------------------------------------- neighbour lists
     def shifts(self):
@@ -232,6 +234,7 @@ class Sim:
 
     # ---------------------------------------------------------------- forces
     def forces(self, setup):
+        self.tally = [0, 0, 0]      # contacts, sliding (Coulomb cap), rolling cap
         for i in range(self.n):
             self.f[i] = [0.0, 0.0, 0.0]
             self.t[i] = [0.0, 0.0, 0.0]
@@ -281,6 +284,7 @@ class Sim:
                     h[k] = 0.0
             return
         self.flag[key] = 1
+        self.tally[0] += 1
         r = math.sqrt(rsq)
         rinv = 1.0 / r
         enx, eny, enz = delx * rinv, dely * rinv, delz * rinv
@@ -320,6 +324,7 @@ class Sim:
         Ft_shear = kt * shrmag
         Ft_friction = c["mu"] * abs(Fn)
         if Ft_shear > Ft_friction:
+            self.tally[1] += 1
             if shrmag != 0.0:
                 ratio = Ft_friction / Ft_shear
                 Ft1 *= ratio
@@ -351,6 +356,7 @@ class Sim:
         mag = math.sqrt(rt[0] * rt[0] + rt[1] * rt[1] + rt[2] * rt[2])
         rmax = abs(Fn) * reff * c["mu_r"]
         if mag > rmax:
+            self.tally[2] += 1
             fac = rmax / mag
             rt = [rt[0] * fac, rt[1] * fac, rt[2] * fac]
         if update:
@@ -402,6 +408,7 @@ class Sim:
         vtr2 = vt2 - (nx * wr3 - nz * wr1)
         vtr3 = vt3 - (ny * wr1 - nx * wr2)
         self.flag[key] = 1
+        self.tally[0] += 1
         Fncrit = abs(Fntot)
         Fscrit = c["mu"] * Fncrit
         kt = c["kt"]
@@ -427,6 +434,7 @@ class Sim:
         fs3 = -kt * h[2] - dampt * vtr3
         fs = math.sqrt(fs1 * fs1 + fs2 * fs2 + fs3 * fs3)
         if fs > Fscrit:
+            self.tally[1] += 1
             shrmag = math.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2])
             if shrmag != 0.0:
                 h[0] = -1.0 / kt * (Fscrit * fs1 / fs + dampt * vtr1)
@@ -463,6 +471,7 @@ class Sim:
         fr3 = -kR * h[5] - gR * vrl3
         fr = math.sqrt(fr1 * fr1 + fr2 * fr2 + fr3 * fr3)
         if fr > Frcrit:
+            self.tally[2] += 1
             rmag = math.sqrt(h[3] * h[3] + h[4] * h[4] + h[5] * h[5])
             if rmag != 0.0:
                 h[3] = -1.0 / kR * (Frcrit * fr1 / fr + gR * vrl1)
@@ -556,6 +565,7 @@ class Sim:
                 self.build()
                 self.rebuilds.append(st)
             self.forces(setup=False)
+            self.caps.append(self.tally)
             self.final()
             self.frame(out)
         return out
@@ -585,6 +595,8 @@ def main():
     ap.add_argument("--engine")
     ap.add_argument("--order", choices=["bins", "simple"], default="bins")
     ap.add_argument("--dir", default=HERE, help="where the .f64 files are")
+    ap.add_argument("--caps", action="store_true",
+                    help="also print how often contacts were at the Coulomb cap and at the rolling cap (steps 1..n)")
     a = ap.parse_args()
     bad = 0
     n = 0
@@ -627,6 +639,12 @@ def main():
             bad += 0 if ok else 1
             print("%-13s %-8s %s  worst rel %.2e%s" % (s["name"], e, "bitwise" if (bitwise and ok) else
                                                       ("ok     " if ok else "FAIL   "), worst, rb))
+            if a.caps:
+                tot = [sum(c[k] for c in sim.caps) for k in range(3)]
+                steps = [sum(1 for c in sim.caps if c[k]) for k in range(3)]
+                print("      caps: %d contact-steps, %d at the Coulomb cap, %d at the rolling cap; steps with a "
+                      "contact %d, with one sliding %d, with one rolling at the cap %d (of %d)" %
+                      (tot[0], tot[1], tot[2], steps[0], steps[1], steps[2], len(sim.caps)))
             for name, (d, sc, first) in res.items():
                 if d:
                     print("      %s: max|diff| %.3e (rel %.2e), first differing frame %s" %
