@@ -2,9 +2,10 @@
 # Installs gelmech's Debian 12 build and test dependencies that are missing (sourced by run.sh and test.sh).
 # GELMECH_EXTRA_PACKAGES adds more (CI uses it for the reference engines liggghts and lammps).
 gelmech_packages="g++ cmake make pkg-config python3 libeigen3-dev libgsl-dev libboost-dev libboost-math-dev doctest-dev
-  libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev libxxhash-dev python3-matplotlib python3-vtk9
+  libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev libxxhash-dev python3-matplotlib python3-vtk9 python3-gsd
   ${GELMECH_EXTRA_PACKAGES:-}"
-# python3-matplotlib: the figures of gelmech-consolidate (scripts/plot_results.py).
+# python3-matplotlib: the figures of gelmech-consolidate (scripts/plot_results.py). python3-gsd: the gsd package's
+# readers check the GSD trajectories (tests/output/check_gsd.py, examples/protocol/trajectory_test.py).
 # python3-vtk9: VTK's reader checks the .vtp/.pvd output (tests/output). python3-paraview ships the same vtk module
 # and conflicts with python3-vtk9 (installing it would remove ParaView), so a system python3 that already imports
 # vtk counts as having it.

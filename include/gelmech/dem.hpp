@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gelmech/dem/box.hpp"
+#include "gelmech/dem/contact_forces.hpp"
 #include "gelmech/dem/langevin.hpp"
 #include "gelmech/dem/neighbor_list.hpp"
 #include "gelmech/dem/particles.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reads gelmech's .vtp and .pvd files with VTK's own vtkXMLPolyDataReader and compares every value exactly
+"""Reads gelmech's .vtp and .pvd files (particles and a contact network) with VTK's own vtkXMLPolyDataReader and compares every value exactly
 with the CSV written beside them by output_reader_fixture (the same numbers at max_digits10 digits).
 
     check_vtk.py <dir>     (the fixture's vtk/ directory)
@@ -95,6 +95,43 @@ def check_particles(vtp, csv_path, time=None):
         check(tv is not None and tv.GetValue(0) == time, f"{name}: TimeValue missing or not {time}")
 
 
+def check_contacts(vtp, csv_path, time):
+    """The contact network: line c joins point 2c (x_i) and 2c + 1 (x_i + branch, one double addition), with the
+    cell arrays normal_force, tangential_force, overlap, id_i, id_j."""
+    rows = expected_rows(csv_path)
+    pd = read_polydata(vtp)
+    n = len(rows)
+    name = os.path.basename(vtp)
+    check(pd.GetNumberOfPoints() == 2 * n, f"{name}: {pd.GetNumberOfPoints()} points, expected {2 * n}")
+    check(pd.GetNumberOfLines() == n and pd.GetNumberOfCells() == n, f"{name}: {pd.GetNumberOfLines()} lines")
+    cd = pd.GetCellData()
+    arrays = {cd.GetArrayName(k) for k in range(cd.GetNumberOfArrays())}
+    want = {"normal_force", "tangential_force", "overlap", "id_i", "id_j"}
+    check(arrays == want, f"{name}: cell arrays {sorted(arrays)}, expected {sorted(want)}")
+    if arrays != want or pd.GetNumberOfCells() != n:
+        return
+    for c, r in enumerate(rows):
+        ids = vtk.vtkIdList()
+        pd.GetCellPoints(c, ids)
+        check(ids.GetNumberOfIds() == 2, f"{name}: line {c} has {ids.GetNumberOfIds()} points")
+        if ids.GetNumberOfIds() != 2:
+            continue
+        a, b = pd.GetPoint(ids.GetId(0)), pd.GetPoint(ids.GetId(1))
+        for k, col in enumerate("xyz"):
+            xi = float(r[col + "i"])
+            check(a[k] == xi, f"{name}: line {c} start {col} = {a[k]!r}, expected {xi!r}")
+            xj = xi + float(r["b" + col])
+            check(b[k] == xj, f"{name}: line {c} end {col} = {b[k]!r}, expected {xj!r}")
+        for key in ("normal_force", "tangential_force", "overlap"):
+            got = cd.GetArray(key).GetValue(c)
+            check(got == float(r[key]), f"{name}: line {c} {key} = {got!r}, expected {r[key]}")
+        for key in ("id_i", "id_j"):
+            got = cd.GetArray(key).GetValue(c)
+            check(got == int(r[key]), f"{name}: line {c} {key} = {got}, expected {r[key]}")
+    tv = pd.GetFieldData().GetArray("TimeValue")
+    check(tv is not None and tv.GetValue(0) == time, f"{name}: TimeValue missing or not {time}")
+
+
 def check_series(directory):
     pvd = os.path.join(directory, "series.pvd")
     root = ET.parse(pvd).getroot()
@@ -128,6 +165,7 @@ def main():
     check_particles(os.path.join(d, "particles_float.vtp"), os.path.join(d, "particles_float.csv"), 1.5)
     empty = read_polydata(os.path.join(d, "empty.vtp"))
     check(empty.GetNumberOfPoints() == 0, "empty.vtp: points present")
+    check_contacts(os.path.join(d, "contacts.vtp"), os.path.join(d, "contacts.csv"), 2.5)
     check_series(d)
     for f in failures[:50]:
         print("MISMATCH", f)

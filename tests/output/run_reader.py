@@ -3,6 +3,7 @@
 
     run_reader.py vtk    <fixture exe> <out dir>   VTK's vtkXMLPolyDataReader (check_vtk.py)
     run_reader.py lammps <fixture exe> <out dir>   LAMMPS' read_dump (read_dump.lmp, then compare_dump.py)
+    run_reader.py gsd    <fixture exe> <out dir>   the gsd package's readers of GSD trajectories (check_gsd.py)
 
 Exits 77 (ctest: skipped) when the reader is not installed. A Python script rather than a `cmake -P` one because
 cmake -P can only exit with 77 from CMake 3.29 on (cmake_language(EXIT)); Debian 12 has 3.25.
@@ -15,12 +16,13 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def python_with_vtk():
-    """An interpreter that imports vtk: this one, else the system one (Debian's python3-vtk9 and
-    python3-paraview install into /usr/lib/python3, which a pyenv or venv python3 first on PATH does not see)."""
+def python_with(module):
+    """An interpreter that imports the module: this one, else the system one (Debian's python3-vtk9,
+    python3-paraview and python3-gsd install into /usr/lib/python3, which a pyenv or venv python3 first on PATH
+    does not see)."""
     for py in (sys.executable, "/usr/bin/python3", shutil.which("python3")):
         if py and os.path.exists(py):
-            if subprocess.run([py, "-c", "import vtk"], capture_output=True).returncode == 0:
+            if subprocess.run([py, "-c", "import " + module], capture_output=True).returncode == 0:
                 return py
     return None
 
@@ -31,14 +33,15 @@ def run(cmd, cwd=None):
 
 
 def main():
-    if len(sys.argv) != 4 or sys.argv[1] not in ("vtk", "lammps"):
+    if len(sys.argv) != 4 or sys.argv[1] not in ("vtk", "lammps", "gsd"):
         print(__doc__)
         return 2
     reader, fixture, out = sys.argv[1:]
-    if reader == "vtk":
-        py = python_with_vtk()
+    if reader in ("vtk", "gsd"):
+        py = python_with(reader + (".hoomd" if reader == "gsd" else ""))
         if py is None:
-            print("run_reader.py: no python3 imports vtk (Debian: apt-get install python3-vtk9): skipped")
+            package = "python3-vtk9" if reader == "vtk" else "python3-gsd"
+            print(f"run_reader.py: no python3 imports {reader} (Debian: apt-get install {package}): skipped")
             return 77
     else:
         lmp = shutil.which("lmp")
@@ -49,8 +52,8 @@ def main():
     if run([fixture, out]) != 0:
         print("run_reader.py: output_reader_fixture failed")
         return 1
-    if reader == "vtk":
-        return run([py, os.path.join(HERE, "check_vtk.py"), os.path.join(out, "vtk")])
+    if reader in ("vtk", "gsd"):
+        return run([py, os.path.join(HERE, f"check_{reader}.py"), os.path.join(out, reader)])
     work = os.path.join(out, "lammps")
     if run([lmp, "-in", os.path.join(HERE, "read_dump.lmp"), "-log", "lammps.log", "-screen", "none"], cwd=work) != 0:
         with open(os.path.join(work, "lammps.log")) as f:

@@ -14,6 +14,7 @@
 
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/box.hpp"
+#include "gelmech/dem/contact_forces.hpp"
 #include "gelmech/dem/particles.hpp"
 #include "gelmech/io/atomic_file.hpp"
 #include "gelmech/io/csv.hpp"
@@ -133,6 +134,47 @@ void append_lammps_dump(const std::filesystem::path& path, std::uint64_t timeste
     }
     write_lammps_dump_frame(os, timestep, p, b, coordination, extra);
   });
+}
+
+/// The contact network of one frame in the layout of LAMMPS' `dump local` (what `compute pair/local` and
+/// `compute property/local patom1 patom2` give; OVITO loads it as bonds, columns by name): one entry per contact,
+/// "index id_i id_j normal_force tangential_force overlap branch_x branch_y branch_z fx fy fz" (normal_force > 0
+/// repulsive; branch = x_j - x_i through the periodic boundary; f = the contact force on i, j feels -f). Box
+/// bounds as in write_lammps_dump_frame.
+template <class Real>
+void write_lammps_dump_local_frame(std::ostream& os, std::uint64_t timestep, const dem::particles<Real>& p,
+                                   const dem::box<Real>& b, const std::vector<dem::contact_force<Real>>& contacts) {
+  const detail::classic_locale numbers(os);
+  os << "ITEM: TIMESTEP\n" << timestep << "\nITEM: NUMBER OF ENTRIES\n" << contacts.size() << "\nITEM: BOX BOUNDS";
+  for (int d = 0; d < 3; ++d) os << (b.periodic[d] ? " pp" : " ff");
+  os << '\n';
+  for (int d = 0; d < 3; ++d) {
+    const auto bounds = lammps_dump_bounds(p, b, d);
+    detail::put_number(os, bounds[0]);
+    os << ' ';
+    detail::put_number(os, bounds[1]);
+    os << '\n';
+  }
+  os << "ITEM: ENTRIES index id_i id_j normal_force tangential_force overlap branch_x branch_y branch_z fx fy fz\n";
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const auto& e = contacts[c];
+    os << c + 1 << ' ' << e.id_i << ' ' << e.id_j;
+    for (const Real v : {e.normal, e.tangential, e.overlap, e.branch[0], e.branch[1], e.branch[2], e.force[0],
+                         e.force[1], e.force[2]}) {
+      os << ' ';
+      detail::put_number(os, v);
+    }
+    os << '\n';
+  }
+}
+
+/// Writes one contact-network frame (write_lammps_dump_local_frame) as a file, atomically.
+template <class Real>
+void write_lammps_dump_local(const std::filesystem::path& path, std::uint64_t timestep, const dem::particles<Real>& p,
+                             const dem::box<Real>& b, const std::vector<dem::contact_force<Real>>& contacts) {
+  constexpr const char* where = "gelmech::io::write_lammps_dump_local";
+  detail::check_dump_input(where, p, b, {}, {});
+  write_file_atomically(path, [&](std::ostream& os) { write_lammps_dump_local_frame(os, timestep, p, b, contacts); });
 }
 
 }  // namespace gelmech::io

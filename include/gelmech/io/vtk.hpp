@@ -4,10 +4,12 @@
 // every vtkXMLPolyDataReader since VTK 5 (the format is VTK's "XML File Formats", version 0.1).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <string>
 #include <type_traits>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "gelmech/core/error.hpp"
+#include "gelmech/dem/contact_forces.hpp"
 #include "gelmech/dem/particles.hpp"
 #include "gelmech/io/atomic_file.hpp"
 #include "gelmech/io/csv.hpp"
@@ -126,6 +129,63 @@ void write_vtp(const std::filesystem::path& path, const dem::particles<Real>& p,
   write_file_atomically(path, [&](std::ostream& os) { write_vtp_document(os, p, coordination, extra, time); });
 }
 
+/// Writes the contact network as a .vtp document: one line cell per contact, from the centre of i to the centre
+/// of the image of j it touches (so no line spans a periodic box), with cell data normal_force (> 0 repulsive),
+/// tangential_force, overlap, id_i and id_j. `p` gives the centres (the contacts' i and j index it).
+template <class Real>
+void write_contact_vtp_document(std::ostream& os, const dem::particles<Real>& p,
+                                const std::vector<dem::contact_force<Real>>& contacts, double time = std::nan("")) {
+  const std::size_t n = contacts.size();
+  const char* real = detail::vtk_float_type<Real>();
+  const detail::classic_locale numbers(os);
+  os << "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        "  <PolyData>\n";
+  if (std::isfinite(time)) {
+    os << "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">";
+    detail::put_number(os, time);
+    os << "</DataArray>\n    </FieldData>\n";
+  }
+  os << "    <Piece NumberOfPoints=\"" << 2 * n << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << n
+     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+        "      <CellData Scalars=\"normal_force\">\n";
+  auto cell = [&](const char* type, const char* name, auto get) {
+    detail::vtk_array(os, type, name, 1, n, [&](std::ostream& o, std::size_t c) { get(o, contacts[c]); });
+  };
+  cell(real, "normal_force", [](std::ostream& o, const auto& c) { detail::put_number(o, c.normal); });
+  cell(real, "tangential_force", [](std::ostream& o, const auto& c) { detail::put_number(o, c.tangential); });
+  cell(real, "overlap", [](std::ostream& o, const auto& c) { detail::put_number(o, c.overlap); });
+  cell("Int64", "id_i", [](std::ostream& o, const auto& c) { o << c.id_i; });
+  cell("Int64", "id_j", [](std::ostream& o, const auto& c) { o << c.id_j; });
+  os << "      </CellData>\n      <Points>\n";
+  detail::vtk_array(os, real, "position", 3, 2 * n, [&](std::ostream& o, std::size_t q) {
+    const auto& c = contacts[q / 2];
+    for (int k = 0; k < 3; ++k) {
+      if (k) o << ' ';
+      const Real xi = p.x[3 * c.i + k];
+      detail::put_number(o, q % 2 == 0 ? xi : Real(xi + c.branch[k]));
+    }
+  });
+  os << "      </Points>\n      <Lines>\n";  // line c joins points 2c and 2c + 1
+  detail::vtk_array(os, "Int64", "connectivity", 1, 2 * n, [](std::ostream& o, std::size_t q) { o << q; });
+  detail::vtk_array(os, "Int64", "offsets", 1, n, [](std::ostream& o, std::size_t c) { o << 2 * (c + 1); });
+  os << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+}
+
+/// Writes the contact network atomically (see write_contact_vtp_document). Throws gelmech::invalid_argument for
+/// a contact whose particle index is not in `p`, gelmech::runtime_error for I/O failures.
+template <class Real>
+void write_contact_vtp(const std::filesystem::path& path, const dem::particles<Real>& p,
+                       const std::vector<dem::contact_force<Real>>& contacts, double time = std::nan("")) {
+  constexpr const char* where = "gelmech::io::write_contact_vtp";
+  detail::check_particles(where, p);
+  for (std::size_t c = 0; c < contacts.size(); ++c)
+    if (contacts[c].i >= p.size() || contacts[c].j >= p.size())
+      throw_invalid_argument(where, ("contacts[" + std::to_string(c) + "] particle index").c_str(),
+                             std::max(contacts[c].i, contacts[c].j), ("must be < N = " + std::to_string(p.size())).c_str());
+  write_file_atomically(path, [&](std::ostream& os) { write_contact_vtp_document(os, p, contacts, time); });
+}
+
 /// One data set of a ParaView collection: its time and its file (relative paths are relative to the .pvd).
 struct pvd_entry {
   double time;
@@ -168,12 +228,46 @@ class vtp_series {
   template <class Real>
   std::filesystem::path write(double time, const dem::particles<Real>& p, const std::vector<int>& coordination = {},
                               const std::vector<particle_column>& extra = {}) {
+    return add(time, [&](const std::filesystem::path& f) { write_vtp(f, p, coordination, extra, time); });
+  }
+
+  /// The same for a contact network frame (write_contact_vtp).
+  template <class Real>
+  std::filesystem::path write_contacts(double time, const dem::particles<Real>& p,
+                                       const std::vector<dem::contact_force<Real>>& contacts) {
+    return add(time, [&](const std::filesystem::path& f) { write_contact_vtp(f, p, contacts, time); });
+  }
+
+  /// Continues the series of an existing .pvd written by this class: keeps its frames with time <= keep_through
+  /// (a run resumed from a checkpoint at that time writes the later ones again, under the same names).
+  /// A missing .pvd continues nothing: the series starts empty.
+  static vtp_series resume(std::filesystem::path pvd_path, double keep_through) {
+    vtp_series s(std::move(pvd_path));
+    std::ifstream in(s.pvd_);
+    std::string line;
+    while (in && std::getline(in, line)) {
+      const auto t = line.find("timestep=\""), f = line.find("file=\"");
+      if (t == std::string::npos || f == std::string::npos) continue;
+      const std::size_t t0 = t + 10, f0 = f + 6;
+      const double time = std::stod(line.substr(t0, line.find('"', t0) - t0));
+      if (!(time <= keep_through)) break;
+      s.entries_.push_back({time, line.substr(f0, line.find('"', f0) - f0)});
+    }
+    return s;
+  }
+
+  const std::filesystem::path& pvd_path() const noexcept { return pvd_; }
+  const std::vector<pvd_entry>& entries() const noexcept { return entries_; }
+
+ private:
+  template <class Write>
+  std::filesystem::path add(double time, Write&& write_frame) {
     require_finite("gelmech::io::vtp_series::write", "time", time);
     std::string number = std::to_string(entries_.size());
     if (number.size() < 6) number.insert(0, 6 - number.size(), '0');
     const std::filesystem::path name = pvd_.stem().string() + "_" + number + ".vtp";
     const std::filesystem::path frame = pvd_.parent_path() / name;
-    write_vtp(frame, p, coordination, extra, time);
+    write_frame(frame);
     entries_.push_back({time, name});
     try {
       write_pvd(pvd_, entries_);
@@ -184,10 +278,6 @@ class vtp_series {
     return frame;
   }
 
-  const std::filesystem::path& pvd_path() const noexcept { return pvd_; }
-  const std::vector<pvd_entry>& entries() const noexcept { return entries_; }
-
- private:
   std::filesystem::path pvd_;
   std::vector<pvd_entry> entries_;
 };
