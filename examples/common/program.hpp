@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "gelmech/core/nearest_name.hpp"
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <spawn.h>
@@ -37,6 +40,36 @@ inline CLI::Validator non_negative_integer() {
         return "";
       },
       "INT>=0");
+}
+
+/// The long option (--name) nearest to each unknown one of the command line, as "did you mean --seed?" lines.
+inline std::string option_suggestions(const CLI::App& app, const std::vector<std::string>& unknown) {
+  std::vector<std::string> names;
+  for (const CLI::Option* o : app.get_options())
+    for (const auto& n : o->get_lnames()) names.push_back(n);
+  std::string out;
+  for (const auto& arg : unknown) {
+    if (arg.size() < 2 || arg[0] != '-') continue;
+    std::string name = arg.substr(arg[1] == '-' ? 2 : 1);
+    name = name.substr(0, name.find('='));
+    const std::string best = gelmech::nearest_name(name, names);
+    if (!best.empty()) out += arg + ": did you mean --" + best + "?\n";
+  }
+  return out;
+}
+
+/// Parses the command line. Returns -1 to go on, else the exit code to return: exit_ok after --help or --version,
+/// exit_usage for a command line that does not parse (with "did you mean" for a misspelt option).
+inline int parse_command_line(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return -1;
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr)
+      std::fputs(option_suggestions(app, app.remaining()).c_str(), stderr);
+    return rc == 0 ? exit_ok : exit_usage;
+  }
 }
 
 /// Runs argv[0] (looked up in PATH) with the arguments argv, without a shell (no quoting, no expansion), waits for

@@ -34,11 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--every", every, "report interval [steps]")->capture_default_str()->check(gelmech_programs::non_negative_integer());
   app.add_option("--seed", seed, "random seed (placement and noise)")->capture_default_str()->check(gelmech_programs::non_negative_integer());
   app.add_option("--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? gelmech_programs::exit_ok : gelmech_programs::exit_usage;
-  }
+  if (const int rc = gelmech_programs::parse_command_line(app, argc, argv); rc >= 0) return rc;
   try {
     // Random sequential placement jams near phi = 0.38; it is asked for at most 0.35 here.
     require_open_interval("gelmech-brownian-gel", "phi", phi, 0.0, 0.35);

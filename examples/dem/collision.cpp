@@ -25,11 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--dt", dt, "time step [t] (default: 1/100 of the contact time)");
   app.set_version_flag("--version", std::string("gelmech-collision ") + gelmech::version_string);
   app.footer("Exit codes: 0 done; 1 bad input; 2 bad command line.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? gelmech_programs::exit_ok : gelmech_programs::exit_usage;
-  }
+  if (const int rc = gelmech_programs::parse_command_line(app, argc, argv); rc >= 0) return rc;
   try {
     using L = contact::seed_law<double>;
     const L::params lp{{1.0}, {F0}, {gamma_n, 0.0}, {1.0, mu}, {mu_r}};

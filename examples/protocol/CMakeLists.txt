@@ -22,12 +22,22 @@ add_test(NAME examples/consolidate_tiny
 set_tests_properties(examples/consolidate_tiny PROPERTIES PASS_REGULAR_EXPRESSION "results:" TIMEOUT 300)
 add_test(NAME examples/consolidate_bad_parameter COMMAND gelmech-consolidate --set mu=-1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(examples/consolidate_bad_parameter PROPERTIES PASS_REGULAR_EXPRESSION "mu = -1" TIMEOUT 30)
+add_test(NAME examples/consolidate_did_you_mean COMMAND gelmech-consolidate --sedds 2 --no-figure)
+set_tests_properties(examples/consolidate_did_you_mean PROPERTIES
+  PASS_REGULAR_EXPRESSION "--sedds: did you mean --seeds\\?.*--no-figure: did you mean --no-figures\\?" TIMEOUT 30)
 add_test(NAME examples/consolidate_resume
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/resume)
 set_tests_properties(examples/consolidate_resume PROPERTIES PASS_REGULAR_EXPRESSION "identical" TIMEOUT 600)
 add_test(NAME examples/consolidate_safety
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/safety_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/safety)
 set_tests_properties(examples/consolidate_safety PROPERTIES PASS_REGULAR_EXPRESSION "all safety checks passed" TIMEOUT 600)
+find_program(GELMECH_SYSTEM_PYTHON3_TRAJ NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GELMECH_SYSTEM_PYTHON3_TRAJ)  # Debian's interpreter: python3-gsd installs there
+  add_test(NAME examples/consolidate_trajectory
+    COMMAND ${GELMECH_SYSTEM_PYTHON3_TRAJ} ${CMAKE_CURRENT_SOURCE_DIR}/trajectory_test.py
+            $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/trajectory)
+  set_tests_properties(examples/consolidate_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
 
 # The accuracy study's test-stage comparison on identical states (docs/accuracy.md).
 add_executable(gelmech-test-knobs test_knobs.cpp)

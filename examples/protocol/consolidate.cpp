@@ -207,12 +207,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("gelmech-consolidate ") + gelmech::version_string);
   app.footer("Exit codes: 0 done; 1 bad input or a failed run; 2 bad command line; 3 stopped early (--stop-after);\n"
              "4 results written but the figure script failed.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? exit_ok : exit_usage;
-  }
+  if (const int rc = gelmech_programs::parse_command_line(app, argc, argv); rc >= 0) return rc;
 
   try {
     // The scene: preset, then the accuracy preset's knobs, then the file, then --set; which keys were stated

@@ -65,11 +65,7 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds, "seeds per attraction")->capture_default_str();
   app.add_option("--jobs", jobs, "runs in parallel")->capture_default_str();
   app.add_option("--out", out, "folder for tests.csv")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? exit_ok : exit_usage;
-  }
+  if (const int rc = gelmech_programs::parse_command_line(app, argc, argv); rc >= 0) return rc;
   try {
     if (seeds < 1) throw_invalid_argument("gelmech-test-knobs", "--seeds", seeds, "must be >= 1");
     if (jobs < 1) throw_invalid_argument("gelmech-test-knobs", "--jobs", jobs, "must be >= 1");

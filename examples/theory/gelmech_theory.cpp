@@ -268,12 +268,7 @@ int main(int argc, char** argv) {
   app.footer("Exit codes: 0 done; 1 bad input; 2 bad command line.");
   app.add_flag("--csv", o.csv, "print CSV instead of readable tables");
   app.add_option("--out", o.out, "write one CSV file per table into this directory");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? gelmech_programs::exit_ok : gelmech_programs::exit_usage;
-  }
+  if (const int rc = gelmech_programs::parse_command_line(app, argc, argv); rc >= 0) return rc;
   check(o);
   try {
     const std::vector<table> tables = compute(o);

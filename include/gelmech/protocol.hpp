@@ -14,3 +14,4 @@
 #include "gelmech/protocol/report.hpp"
 #include "gelmech/protocol/run_output.hpp"
 #include "gelmech/protocol/scene.hpp"
+#include "gelmech/protocol/trajectory.hpp"

@@ -1,4 +1,4 @@
-gelmech_add_test(core SOURCES test_error.cpp test_version.cpp)
+gelmech_add_test(core SOURCES test_error.cpp test_version.cpp test_nearest_name.cpp)
 target_compile_definitions(test_core PRIVATE GELMECH_PROJECT_VERSION="${PROJECT_VERSION}")
 if(TARGET test_core_cxx20)
   target_compile_definitions(test_core_cxx20 PRIVATE GELMECH_PROJECT_VERSION="${PROJECT_VERSION}")

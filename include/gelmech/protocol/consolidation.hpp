@@ -143,6 +143,16 @@ struct progress_info {
 };
 using progress_callback = std::function<void(const progress_info&)>;
 
+/// What an observer of a run sees besides the system: where the run is and the walls' state.
+struct run_sample {
+  std::uint64_t step = 0;
+  double time = 0;           ///< step x dt [t]
+  std::size_t target = 0;    ///< index of the target phi being reached or tested
+  const char* stage = "";    ///< "start", "compress", "relax", "move" (a loading increment) or "hold"
+  double gap = 0, phi = 0;   ///< wall gap H [D] and volume fraction
+  double sigma_top = 0, sigma_bottom = 0;  ///< wall compression stresses [k_n / D] of the last step
+};
+
 // ---- the run ---------------------------------------------------------------------------------------------------
 
 namespace detail {
@@ -305,6 +315,42 @@ class consolidation {
   // Progress bookkeeping: the costs of the targets done, with whether they were gelled (only gelled tests
   // predict the later ones).
   std::vector<std::pair<target_costs, bool>> done_targets_;
+  struct observer {
+    std::uint64_t every;
+    std::function<void(const system_type&, const run_sample&)> f;
+  };
+  std::vector<observer> observers_;
+
+  run_sample sample(const system_type& s, const char* stage) const {
+    run_sample r;
+    r.step = s.step_count();
+    r.time = double(r.step) * dt_;
+    r.target = next_;
+    r.stage = stage;
+    r.gap = s.state().x[3 * top0_ + 2] - s.state().x[3 * bot0_ + 2];
+    r.phi = sc_.particle_volume() / (side_ * side_ * r.gap);
+    const auto [top, bot] = wall_stresses(s);
+    r.sigma_top = top;
+    r.sigma_bottom = bot;
+    return r;
+  }
+
+  // n steps of s with the extra forces; the run's own system stops at each observed step for its observers.
+  template <class Extra = dem::no_extra_forces>
+  void run_steps(system_type& s, std::uint64_t n, const char* stage, Extra&& extra = Extra{}) const {
+    if (observers_.empty() || &s != sys_.get()) {
+      s.run(n, extra);
+      return;
+    }
+    while (n > 0) {
+      std::uint64_t chunk = n;
+      for (const auto& o : observers_) chunk = std::min(chunk, o.every - s.step_count() % o.every);
+      s.run(chunk, extra);
+      n -= chunk;
+      for (const auto& o : observers_)
+        if (s.step_count() % o.every == 0) o.f(s, sample(s, stage));
+    }
+  }
 
   // Adds the steps a system made and the wall time elapsed during its lifetime to a stage's cost.
   class stage_timer {
@@ -448,6 +494,17 @@ class consolidation {
   /// Tells the progress estimate about a target done before this object existed (a resumed run).
   void note_done(const target_costs& c, bool gelled) { done_targets_.emplace_back(c, gelled); }
 
+  /// Calls f(system, sample) whenever the run's system reaches a step that is a multiple of `every` (> 0), in
+  /// every stage (the decompression probes run on copies and are not observed). The run is split at those steps,
+  /// which leaves its trajectory bitwise unchanged. observe_now() calls every observer at the current step.
+  void observe(std::uint64_t every, std::function<void(const system_type&, const run_sample&)> f) {
+    if (every == 0) throw_invalid_argument("gelmech::protocol::consolidation::observe", "every", every, "must be > 0");
+    observers_.push_back({every, std::move(f)});
+  }
+  void observe_now(const char* stage) const {
+    for (const auto& o : observers_) o.f(*sys_, sample(*sys_, stage));
+  }
+
  private:
 
   // Compression stresses of the two walls [k_n / D]: positive when the network pushes the walls apart.
@@ -488,7 +545,7 @@ class consolidation {
     set_wall_speed(travel / (double(nsteps) * dt_));  // lands exactly on the target gap
     const std::uint64_t chunk = std::max<std::uint64_t>(1, nsteps / 50);
     for (std::uint64_t k = 0; k < nsteps; k += chunk) {
-      sys_->run(std::min(chunk, nsteps - k));
+      run_steps(*sys_, std::min(chunk, nsteps - k), "compress");
       const double d = double(std::min(k + chunk, nsteps));
       report("compress to phi " + short_number(target), d, double(nsteps) - d, true);
     }
@@ -515,7 +572,7 @@ class consolidation {
     const auto window = static_cast<std::uint64_t>(sc_.equilibrium_window);
     bool ok = false, quiet = false;
     while (steps < static_cast<std::uint64_t>(sc_.max_relax_steps)) {
-      for (std::uint64_t k = 0; k < window; ++k) sys_->step(free_walls);
+      run_steps(*sys_, window, "relax", free_walls);
       steps += window;
       const auto [st, sb] = wall_stresses();
       // Negligible stress at both walls in two consecutive checks (a single check can catch an oscillating wall
@@ -591,9 +648,9 @@ class consolidation {
     if (fire) s.thermostat().set_damp(1e12);  // no solvent drag: FIRE does the damping
     while (p.hold_steps < static_cast<std::uint64_t>(sc_.max_hold_steps)) {
       if (fire)
-        s.run(window, mixer);
+        run_steps(s, window, "hold", mixer);
       else
-        s.run(window);
+        run_steps(s, window, "hold");
       p.hold_steps += window;
       const auto [top, bot] = wall_stresses(s);
       const double mean = 0.5 * (top + bot);
@@ -624,7 +681,7 @@ class consolidation {
     const double u = (dgap > 0 ? 1.0 : -1.0) * travel / (double(nsteps) * dt_);
     s.set_group_velocity(bottom_wall, {0, 0, u});
     s.set_group_velocity(top_wall, {0, 0, -u});
-    s.run(nsteps);
+    run_steps(s, nsteps, "move");
     s.set_group_velocity(bottom_wall, {0, 0, 0});
     s.set_group_velocity(top_wall, {0, 0, 0});
   }

@@ -2,7 +2,7 @@
 // are chosen at compile time per instantiation (run_scene<Law, Thermostat>) or by the scene at run time (run_scene,
 // which instantiates only the combinations a scene can name). After each target phi the raw measurement
 // (phi_<k>.json), the snapshots (LAMMPS dump and VTK .vtp) and a checkpoint are written to the work directory,
-// atomically; a run started with resume = true continues from the last checkpoint and gives the same results, after
+// atomically, and, if the scene asks for them, a trajectory and a time series as the run goes (trajectory.hpp); a run started with resume = true continues from the last checkpoint and gives the same results, after
 // verifying the checkpoint and every measurement file (checksums, the run's identity: checkpoint.hpp, integrity.hpp).
 #pragma once
 
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include "gelmech/protocol/measurement_json.hpp"
 #include "gelmech/protocol/run_output.hpp"
 #include "gelmech/protocol/scene.hpp"
+#include "gelmech/protocol/trajectory.hpp"
 
 namespace gelmech::protocol {
 
@@ -52,6 +54,7 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
   out.parameters = sc;
   std::unique_ptr<C> c;
   std::vector<std::string> checksums;  // of the measurement files written so far, recorded in each checkpoint
+  std::optional<std::uint64_t> resumed_step;
   if (resume && fs::exists(ck)) {
     auto saved = read_checkpoint<C>(ck.string(), sc);
     for (std::size_t k = 0; k < saved.state.next_target; ++k)
@@ -61,9 +64,18 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
     c = std::make_unique<C>(sc, saved.state, progress);
     for (const auto& m : out.measurements) c->note_done(m.costs, m.loading.size() > 3);
     out.resumed_at = saved.state.next_target;
+    resumed_step = saved.state.step;
   } else {
     c = std::make_unique<C>(sc, progress);
   }
+  trajectory_recorder recorder(sc, work, resumed_step, c->dt());
+  using system_type = typename C::system_type;
+  if (sc.snapshot_every > 0)
+    c->observe(sc.snapshot_every, [&](const system_type& s, const run_sample& r) { recorder.frame(s, r); });
+  if (sc.log_every > 0)
+    c->observe(sc.log_every, [&](const system_type& s, const run_sample& r) { recorder.log(s, r); });
+  if (!resumed_step) c->observe_now("start");  // step 0 (a resumed run has it already)
+  out.trajectory = recorder.files();
   out.dt = c->dt();
   out.side = c->side();
   out.wall_speed = sc.wall_speed();

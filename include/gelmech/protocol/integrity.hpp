@@ -100,10 +100,13 @@ struct run_identity {
   }
 };
 
-/// The scene as its identity hashes it: every key but "threads".
+/// The scene as its identity hashes it: every key but those that change how a run is computed or recorded, not
+/// what it computes (threads: bitwise the same at any count; the trajectory keys: files only), so a run may be
+/// resumed with more threads or with a trajectory switched on (it then starts at the checkpoint). `snapshot`
+/// counts: the results list a snapshot of every target.
 inline nlohmann::json identity_scene_json(const scene& sc) {
   auto j = to_json(sc);
-  j.erase("threads");
+  for (const char* k : {"threads", "snapshot_every", "snapshot_formats", "log_every"}) j.erase(k);
   return j;
 }
 

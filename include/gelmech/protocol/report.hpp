@@ -68,7 +68,7 @@ inline const std::vector<std::string>& results_folder_entries() {
   static const std::vector<std::string> names{
       "properties.csv", "stress_strain.csv", "contact_numbers.csv", "fits.csv",     "theory_curve.csv",
       "aggregate.csv",  "costs.csv",         "summary.json",        "snapshots",    "figures",
-      io::owner_marker};
+      "trajectories",   io::owner_marker};
   return names;
 }
 
@@ -225,10 +225,22 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
       std::vector<io::pvd_entry> series;
       for (const auto& f : o.snapshots) {
         fs::copy_file(r.work / f, sd / f, fs::copy_options::overwrite_existing);
-        if (f.size() > 4 && f.substr(f.size() - 4) == ".vtp") series.push_back({double(series.size()), f});
+        if (f.size() > 4 && f.substr(f.size() - 4) == ".vtp") {  // timestep = the phi of the state (k if none)
+          const std::size_t k = series.size();
+          const double phi = k < o.measurements.size() ? o.measurements[k].phi : std::nan("");
+          series.push_back({std::isfinite(phi) ? phi : double(k), f});
+        }
       }
       if (!series.empty()) io::write_pvd(sd / "series.pvd", series);
       js["snapshots"] = (fs::path("snapshots") / fs::path(r.work).filename()).string();
+    }
+    // The trajectory and time series (scene keys snapshot_every, log_every): copied whole.
+    if (!o.trajectory.empty()) {
+      const fs::path td = dir / "trajectories" / fs::path(r.work).filename();
+      fs::create_directories(td);
+      for (const auto& f : o.trajectory)
+        fs::copy(r.work / f, td / f, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      js["trajectory"] = (fs::path("trajectories") / fs::path(r.work).filename()).string();
     }
     summary["runs"].push_back(js);
   }

@@ -17,6 +17,7 @@ struct run_output {
   std::string critical_mode;
   std::vector<phi_measurement> measurements;
   std::vector<std::string> snapshots;  ///< files in the work directory, relative to it
+  std::vector<std::string> trajectory; ///< the trajectory folder and time series, relative to the work directory
   double seconds = 0;                  ///< wall time of this invocation (a resumed run: only the resumed part)
   std::uint64_t steps = 0;
   std::size_t particles = 0;

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gelmech/core/error.hpp"
+#include "gelmech/core/nearest_name.hpp"
 
 namespace gelmech::protocol {
 
@@ -76,6 +77,9 @@ struct scene {
   std::uint64_t seed = 1;        ///< placement and noise
   int threads = 1;               ///< OpenMP threads per run
   int snapshot = 1;              ///< write LAMMPS dump + VTK snapshots at each target phi (0: no)
+  std::uint64_t snapshot_every = 0;  ///< a trajectory frame every this many steps of the run (0: none; trajectory.hpp)
+  std::string snapshot_formats = "gsd,vtk,contacts";  ///< the frames' files: any of gsd, vtk, contacts, comma-separated
+  std::uint64_t log_every = 0;   ///< a time-series row (wall stresses, phi, energies) every this many steps (0: none)
   std::string name = "default";  ///< label of the run
 
   // ---- derived quantities ----
@@ -99,6 +103,28 @@ struct scene {
   double kT() const {
     const double v = V_over_V0 * wall_speed();
     return v * v;
+  }
+
+  /// snapshot_formats as a list; throws gelmech::invalid_argument for an unknown, repeated or missing name.
+  std::vector<std::string> snapshot_format_list() const {
+    std::vector<std::string> out;
+    std::string item;
+    auto take = [&] {
+      if (item != "gsd" && item != "vtk" && item != "contacts")
+        throw_invalid_argument("gelmech::protocol::scene", "snapshot_formats", snapshot_formats.c_str(),
+                               ("names '" + item + "': each must be gsd, vtk or contacts").c_str());
+      if (std::find(out.begin(), out.end(), item) != out.end())
+        throw_invalid_argument("gelmech::protocol::scene", "snapshot_formats", snapshot_formats.c_str(),
+                               ("names '" + item + "' twice").c_str());
+      out.push_back(item);
+      item.clear();
+    };
+    for (char c : snapshot_formats) {
+      if (c == ',') take();
+      else if (c != ' ') item += c;
+    }
+    take();
+    return out;
   }
 
   /// Throws gelmech::invalid_argument naming the first bad parameter and its value.
@@ -158,6 +184,7 @@ struct scene {
     require_positive(where, "wall_damp", wall_damp);
     require_nonnegative(where, "gel_stress", gel_stress);
     if (threads < 0 || threads > 1024) throw_invalid_argument(where, "threads", threads, "must lie in [0, 1024]");
+    (void)snapshot_format_list();  // validates snapshot_formats
     const double L = box_side();
     if (L < 3) throw_invalid_argument(where, "box side L", L, "must be >= 3 D (raise n or lower aspect)");
     const double g = gilabert_number();
@@ -202,7 +229,7 @@ inline rolling_model rolling_model_from(const std::string& s) {
   X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment) X(recovery_tolerance)        \
   X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
   X(equilibrium_window) X(max_hold_steps) X(hold_method) X(relax_stress) X(max_relax_steps) X(max_run_steps) X(gel_stress) X(wall_damp) X(seed)    \
-  X(threads) X(snapshot) X(name)
+  X(threads) X(snapshot) X(snapshot_every) X(snapshot_formats) X(log_every) X(name)
 
 inline nlohmann::json to_json(const scene& s) {
   nlohmann::json j;
@@ -283,48 +310,9 @@ inline const std::vector<std::string>& scene_keys() {
   return keys;
 }
 
-namespace detail {
-/// Levenshtein distance (insertions, deletions, substitutions; ASCII case folded), for "did you mean".
-inline std::size_t edit_distance(const std::string& a, const std::string& b) {
-  auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-}  // namespace detail
-
-/// The scene key nearest to a misspelt one: the only key it begins ("dt" -> dt_fraction), else the key within the
-/// fewest edits if that is near enough to be what was meant (at most a third of its letters wrong, at most 3), else "".
-inline std::string nearest_scene_key(const std::string& key) {
-  std::string prefixed;
-  int prefixes = 0;
-  for (const auto& k : scene_keys())
-    if (key.size() >= 2 && k.size() > key.size() && k.compare(0, key.size(), key) == 0) {
-      prefixed = k;
-      ++prefixes;
-    }
-  if (prefixes == 1) return prefixed;
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const auto& k : scene_keys()) {
-    const std::size_t d = detail::edit_distance(key, k);
-    if (d < best_d) {
-      best_d = d;
-      best = k;
-    }
-  }
-  const std::size_t allowed = std::min<std::size_t>(3, std::max<std::size_t>(1, key.size() / 3));
-  return best_d <= allowed ? best : std::string();
-}
+/// The scene key nearest to a misspelt one (gelmech::nearest_name: the only key it begins, "dt" -> dt_fraction,
+/// else the key within the fewest edits if near enough), else "".
+inline std::string nearest_scene_key(const std::string& key) { return nearest_name(key, scene_keys()); }
 
 /// Sets the fields named in j; unknown keys are errors (a typo must not silently keep a default). Numbers are not
 /// coerced: an integer field takes only an integral value in its range, a flag only true or false. The keys set
