@@ -104,6 +104,13 @@ endif()
 if(GELMECH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The Python module `gelmech` (pybind11 for Debian's /usr/bin/python3): ON by default when pybind11 and NumPy are
+# found for that interpreter (cmake/gelmechPython.cmake says why not otherwise). After examples/, whose consolidation
+# runners it shares.
+include(cmake/gelmechPython.cmake)
+if(GELMECH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(GELMECH_INSTALL)
   include(cmake/gelmechInstall.cmake)
 endif()

@@ -2,8 +2,15 @@
 if(NOT TARGET gelmech::protocol)
   return()
 endif()
-add_executable(gelmech-consolidate consolidate.cpp run_seed.cpp run_reff.cpp run_none.cpp)
-target_link_libraries(gelmech-consolidate PRIVATE gelmech::protocol CLI11::CLI11)
+# The runners (one translation unit per rolling model, the six law x thermostat instantiations, most of the
+# program's compile time) as an object library that the Python module links too (python/CMakeLists.txt): compiled
+# once, position-independent for the module, with hidden symbols so that the code is that of a plain executable.
+add_library(gelmech_consolidate_runners OBJECT run_seed.cpp run_reff.cpp run_none.cpp)
+target_link_libraries(gelmech_consolidate_runners PUBLIC gelmech::protocol)
+set_target_properties(gelmech_consolidate_runners PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_executable(gelmech-consolidate consolidate.cpp)
+target_link_libraries(gelmech-consolidate PRIVATE gelmech_consolidate_runners gelmech::protocol CLI11::CLI11)
 find_package(Threads REQUIRED)
 target_link_libraries(gelmech-consolidate PRIVATE Threads::Threads)
 # The figure script, found from the build tree; --plot-script overrides it.
