@@ -4,6 +4,7 @@
 // bind_*.hpp headers; the six consolidation instantiations are not compiled here but linked from the program's
 // runners (examples/protocol/run_*.cpp), which both use. Reference: docs/python.md.
 #include "bind_theory.hpp"
+#include "bind_dem.hpp"
 
 #include "gelmech/core/version.hpp"
 
@@ -16,4 +17,5 @@ PYBIND11_MODULE(_gelmech, m) {
   py::register_exception<gelmech::invalid_argument>(m, "InvalidArgument", PyExc_ValueError);
   py::register_exception<gelmech::runtime_error>(m, "ComputationError", PyExc_RuntimeError);
   gelmech_py::bind_theory(m);
+  gelmech_py::bind_dem(m);
 }
