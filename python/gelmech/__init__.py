@@ -16,13 +16,14 @@ from ._gelmech import (  # noqa: F401
     ComputationError,
     InvalidArgument,
     __version__,
+    analysis,
     dem,
     theory,
 )
 
 # `import gelmech.theory` and `from gelmech.theory import ...` work like for any package.
-for _name in ("theory", "dem"):
+for _name in ("theory", "analysis", "dem"):
     _sys.modules[__name__ + "." + _name] = getattr(_sys.modules[__name__], _name)
 del _name
 
-__all__ = ["theory", "dem", "InvalidArgument", "ComputationError", "__version__"]
+__all__ = ["theory", "analysis", "dem", "InvalidArgument", "ComputationError", "__version__"]

@@ -5,6 +5,7 @@
 // runners (examples/protocol/run_*.cpp), which both use. Reference: docs/python.md.
 #include "bind_theory.hpp"
 #include "bind_dem.hpp"
+#include "bind_analysis.hpp"
 
 #include "gelmech/core/version.hpp"
 
@@ -17,5 +18,6 @@ PYBIND11_MODULE(_gelmech, m) {
   py::register_exception<gelmech::invalid_argument>(m, "InvalidArgument", PyExc_ValueError);
   py::register_exception<gelmech::runtime_error>(m, "ComputationError", PyExc_RuntimeError);
   gelmech_py::bind_theory(m);
+  gelmech_py::bind_analysis(m);
   gelmech_py::bind_dem(m);
 }
