@@ -53,6 +53,7 @@ if(GELMECH_BUILD_TESTS)
     message(STATUS "gelmech: pytest not found for ${Python3_EXECUTABLE}: the Python tests are not registered "
                    "(Debian: apt-get install python3-pytest)")
   else()
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pytest)  # pytest creates only the last level of --basetemp
     file(GLOB GELMECH_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
     foreach(test IN LISTS GELMECH_PYTHON_TESTS)
       get_filename_component(name ${test} NAME_WE)
@@ -61,8 +62,11 @@ if(GELMECH_BUILD_TESTS)
                COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -o console_output_style=classic
                        --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest/${name} ${test}
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(python/${name} PROPERTIES LABELS python TIMEOUT 300
-        ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;OMP_WAIT_POLICY=PASSIVE;MPLBACKEND=Agg")
+      set(env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;OMP_WAIT_POLICY=PASSIVE;MPLBACKEND=Agg")
+      if(TARGET gelmech-consolidate)  # the scene tests compare with the program's --print-scene
+        list(APPEND env "GELMECH_CONSOLIDATE=$<TARGET_FILE:gelmech-consolidate>")
+      endif()
+      set_tests_properties(python/${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${env}")
     endforeach()
   endif()
 endif()

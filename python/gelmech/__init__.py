@@ -18,12 +18,13 @@ from ._gelmech import (  # noqa: F401
     __version__,
     analysis,
     dem,
+    protocol,
     theory,
 )
 
 # `import gelmech.theory` and `from gelmech.theory import ...` work like for any package.
-for _name in ("theory", "analysis", "dem"):
+for _name in ("theory", "analysis", "dem", "protocol"):
     _sys.modules[__name__ + "." + _name] = getattr(_sys.modules[__name__], _name)
 del _name
 
-__all__ = ["theory", "analysis", "dem", "InvalidArgument", "ComputationError", "__version__"]
+__all__ = ["theory", "analysis", "dem", "protocol", "InvalidArgument", "ComputationError", "__version__"]

@@ -6,6 +6,7 @@
 #include "bind_theory.hpp"
 #include "bind_dem.hpp"
 #include "bind_analysis.hpp"
+#include "bind_protocol.hpp"
 
 #include "gelmech/core/version.hpp"
 
@@ -20,4 +21,5 @@ PYBIND11_MODULE(_gelmech, m) {
   gelmech_py::bind_theory(m);
   gelmech_py::bind_analysis(m);
   gelmech_py::bind_dem(m);
+  gelmech_py::bind_protocol(m);
 }
