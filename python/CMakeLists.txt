@@ -69,4 +69,11 @@ if(GELMECH_BUILD_TESTS)
       set_tests_properties(python/${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${env}")
     endforeach()
   endif()
+  add_test(NAME python/example_yield_stress
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/yield_stress_law.py
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/examples/yield_stress_law.png
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python/example_yield_stress PROPERTIES LABELS python TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "wrote .*yield_stress_law.png"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 endif()
