@@ -3,8 +3,12 @@
 # GELMECH_EXTRA_PACKAGES adds more (CI uses it for the reference engines liggghts and lammps).
 gelmech_packages="g++ cmake make pkg-config python3 libeigen3-dev libgsl-dev libboost-dev libboost-math-dev doctest-dev
   libbenchmark-dev librandom123-dev libcli11-dev nlohmann-json3-dev libxxhash-dev python3-matplotlib python3-vtk9
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-scipy python3-mpmath
   ${GELMECH_EXTRA_PACKAGES:-}"
 # python3-matplotlib: the figures of gelmech-consolidate (scripts/plot_results.py).
+# pybind11-dev, python3-pybind11, python3-dev, python3-numpy: the Python module gelmech (GELMECH_PYTHON, ON when they
+# are found for /usr/bin/python3; docs/python.md). python3-pytest runs its tests; python3-scipy and python3-mpmath
+# compute their independent references (quadrature, least squares, 50-digit closed forms).
 # python3-vtk9: VTK's reader checks the .vtp/.pvd output (tests/output). python3-paraview ships the same vtk module
 # and conflicts with python3-vtk9 (installing it would remove ParaView), so a system python3 that already imports
 # vtk counts as having it.
