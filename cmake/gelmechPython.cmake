@@ -57,13 +57,18 @@ if(_gelmech_python_auto)
       "Build the Python module gelmech (default: ON when pybind11 and NumPy are found for GELMECH_PYTHON3_EXECUTABLE)"
       FORCE)
   set(GELMECH_PYTHON_AUTO_VALUE ${_gelmech_python_value} CACHE INTERNAL "GELMECH_PYTHON as chosen automatically")
-elseif(GELMECH_PYTHON AND NOT _gelmech_python_missing STREQUAL "")
-  message(FATAL_ERROR "gelmech: GELMECH_PYTHON=ON needs ${_gelmech_python_missing}")
+else()
+  # The user's own choice from now on (a later -DGELMECH_PYTHON=ON is then a request, not the automatic value).
+  unset(GELMECH_PYTHON_AUTO_VALUE CACHE)
+  set_property(CACHE GELMECH_PYTHON PROPERTY TYPE BOOL)
+  if(GELMECH_PYTHON AND NOT _gelmech_python_missing STREQUAL "")
+    message(FATAL_ERROR "gelmech: GELMECH_PYTHON=ON needs ${_gelmech_python_missing}")
+  endif()
 endif()
 
 if(GELMECH_PYTHON)
   message(STATUS "gelmech: Python module gelmech ON (pybind11 ${pybind11_VERSION}, ${Python3_EXECUTABLE} "
                  "${Python3_VERSION}; docs/python.md)")
-elseif(NOT _gelmech_python_missing STREQUAL "GELMECH_PYTHON=OFF")
+elseif(PROJECT_IS_TOP_LEVEL AND NOT _gelmech_python_missing STREQUAL "GELMECH_PYTHON=OFF")
   message(STATUS "gelmech: Python module gelmech OFF: not found: ${_gelmech_python_missing}")
 endif()

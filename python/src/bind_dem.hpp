@@ -106,7 +106,11 @@ inline system_inputs make_inputs(const char* where, const py::object& positions,
   std::vector<std::int32_t> grp(n, 0);
   if (!group.is_none()) {
     const auto g = per_particle(where, "group", group, n);
-    for (std::size_t i = 0; i < n; ++i) grp[i] = static_cast<std::int32_t>(g[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(std::floor(g[i]) == g[i] && std::abs(g[i]) < 2147483648.0))
+        throw_invalid_argument(where, ("group[" + std::to_string(i) + "]").c_str(), g[i], "must be a 32-bit integer");
+      grp[i] = static_cast<std::int32_t>(g[i]);
+    }
   }
   in.particles.reserve(n);
   for (std::size_t i = 0; i < n; ++i)

@@ -302,8 +302,9 @@ inline void bind_protocol(py::module_& top) {
 
   m.def(
       "run",
-      [](const pr::scene& scene, const std::string& work, bool resume, std::optional<std::size_t> max_targets,
+      [](const pr::scene& given, const std::string& work, bool resume, std::optional<std::size_t> max_targets,
          const py::object& progress) {
+        const pr::scene scene = given;  // a copy: another Python thread may change `given` while the GIL is released
         scene.validate();
         // Called by the run at every stage: reports to `progress` (if given) and lets Ctrl-C stop the run (the work
         // folder then keeps the last target's checkpoint: resume=True continues).
@@ -337,8 +338,9 @@ inline void bind_protocol(py::module_& top) {
       "the run with KeyboardInterrupt.");
   m.def(
       "read_run",
-      [](const pr::scene& scene, const std::string& work) {
+      [](const pr::scene& given, const std::string& work) {
         namespace fs = std::filesystem;
+        const pr::scene scene = given;
         if (!fs::exists(fs::path(work) / "checkpoint.bin"))
           throw_invalid_argument("gelmech.protocol.read_run", "work", work.c_str(),
                                  "holds no checkpoint.bin (no target of a run of this scene was completed there)");

@@ -161,5 +161,7 @@ def test_errors_name_parameter_and_value():
         dem.System([[0, 0, 0]], periodic=(True, True, False), dt=0.01)
     with pytest.raises(ValueError, match=r"dt = 5"):
         dem.System([[0, 0, 0], [2, 0, 0]], dt=5.0)
+    with pytest.raises(ValueError, match=r"group\[0\] = 1.5 must be a 32-bit integer"):
+        dem.System([[0, 0, 0]], group=1.5, dt=0.01)
     with pytest.raises(ValueError, match=r"kT = -1 must be finite and >= 0"):
         dem.LangevinSystem([[0, 0, 0]], kT=-1.0, damp=1.0, dt=0.01)

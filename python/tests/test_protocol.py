@@ -3,10 +3,13 @@ a tiny consolidation run (a few seconds) whose measurements are checked against 
 (phi from the gap, contact numbers by the independent brute-force path of gelmech.analysis, z_mean by numpy), an
 interrupted run resumed to the uninterrupted one's results bit for bit, reading a work folder back, and the
 results folder."""
+import _thread
 import json
 import math
 import os
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -150,3 +153,16 @@ def test_results_folder(tiny, tmp_path):
     with pytest.raises(ValueError, match=r"did not make"):
         protocol.write_results(str(mine), {"tiny": out})
     assert (mine / "notes.txt").read_text() == "keep"
+
+
+def test_ctrl_c_stops_a_run(tmp_path):
+    # a run of about a minute, interrupted after half a second as Ctrl-C would: KeyboardInterrupt, promptly
+    scene = protocol.Scene(n=600, snapshot=0)
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    t0 = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        protocol.run(scene, str(tmp_path / "work"))
+    timer.cancel()
+    # the progress callback checks for signals at every stage report (about every second of a compression)
+    assert time.monotonic() - t0 < 10
