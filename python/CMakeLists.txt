@@ -39,7 +39,8 @@ add_dependencies(_gelmech gelmech_python_files)
 if(GELMECH_INSTALL)
   set(GELMECH_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
       "Where `cmake --install` puts the Python package gelmech, relative to the prefix")
-  install(TARGETS _gelmech LIBRARY DESTINATION ${GELMECH_PYTHON_INSTALL_DIR}/gelmech COMPONENT python)
+  # OPTIONAL: the headers install without a build (package/install does that); the module when it was built.
+  install(TARGETS _gelmech LIBRARY DESTINATION ${GELMECH_PYTHON_INSTALL_DIR}/gelmech COMPONENT python OPTIONAL)
   install(FILES ${GELMECH_PYTHON_SOURCES} DESTINATION ${GELMECH_PYTHON_INSTALL_DIR}/gelmech COMPONENT python)
 endif()
 
