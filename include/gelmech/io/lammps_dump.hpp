@@ -60,6 +60,22 @@ std::array<Real, 2> lammps_dump_bounds(const dem::particles<Real>& p, const dem:
   return {lo, hi};
 }
 
+namespace detail {
+/// The flags and bounds of a dump's "ITEM: BOX BOUNDS" line (after its text): pp/ff, then lo hi per axis.
+template <class Real>
+void dump_box_bounds(std::ostream& os, const dem::particles<Real>& p, const dem::box<Real>& b) {
+  for (int d = 0; d < 3; ++d) os << (b.periodic[d] ? " pp" : " ff");
+  os << '\n';
+  for (int d = 0; d < 3; ++d) {
+    const auto bounds = lammps_dump_bounds(p, b, d);
+    put_number(os, bounds[0]);
+    os << ' ';
+    put_number(os, bounds[1]);
+    os << '\n';
+  }
+}
+}  // namespace detail
+
 /// Writes one frame to a stream (no validation: the path overloads validate first). Box bounds: "pp" along
 /// periodic axes, "ff" along bounded ones, values from lammps_dump_bounds.
 template <class Real>
@@ -69,15 +85,7 @@ void write_lammps_dump_frame(std::ostream& os, std::uint64_t timestep, const dem
   const std::size_t n = p.size();
   const detail::classic_locale numbers(os);
   os << "ITEM: TIMESTEP\n" << timestep << "\nITEM: NUMBER OF ATOMS\n" << n << "\nITEM: BOX BOUNDS";
-  for (int d = 0; d < 3; ++d) os << (b.periodic[d] ? " pp" : " ff");
-  os << '\n';
-  for (int d = 0; d < 3; ++d) {
-    const auto bounds = lammps_dump_bounds(p, b, d);
-    detail::put_number(os, bounds[0]);
-    os << ' ';
-    detail::put_number(os, bounds[1]);
-    os << '\n';
-  }
+  detail::dump_box_bounds(os, p, b);
   os << "ITEM: ATOMS id type x y z radius vx vy vz";
   if (!coordination.empty()) os << " c_coord";
   for (const auto& c : extra) os << ' ' << c.name;
@@ -146,15 +154,7 @@ void write_lammps_dump_local_frame(std::ostream& os, std::uint64_t timestep, con
                                    const dem::box<Real>& b, const std::vector<dem::contact_force<Real>>& contacts) {
   const detail::classic_locale numbers(os);
   os << "ITEM: TIMESTEP\n" << timestep << "\nITEM: NUMBER OF ENTRIES\n" << contacts.size() << "\nITEM: BOX BOUNDS";
-  for (int d = 0; d < 3; ++d) os << (b.periodic[d] ? " pp" : " ff");
-  os << '\n';
-  for (int d = 0; d < 3; ++d) {
-    const auto bounds = lammps_dump_bounds(p, b, d);
-    detail::put_number(os, bounds[0]);
-    os << ' ';
-    detail::put_number(os, bounds[1]);
-    os << '\n';
-  }
+  detail::dump_box_bounds(os, p, b);
   os << "ITEM: ENTRIES index id_i id_j normal_force tangential_force overlap branch_x branch_y branch_z fx fy fz\n";
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const auto& e = contacts[c];

@@ -68,6 +68,18 @@ void vtk_array(std::ostream& os, const char* type, const std::string& name, int 
   os << "        </DataArray>\n";
 }
 
+/// The opening of a PolyData document, with FieldData TimeValue when `time` is finite.
+inline void vtp_head(std::ostream& os, double time) {
+  os << "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        "  <PolyData>\n";
+  if (std::isfinite(time)) {
+    os << "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">";
+    put_number(os, time);
+    os << "</DataArray>\n    </FieldData>\n";
+  }
+}
+
 }  // namespace detail
 
 /// Writes a .vtp document to a stream (no validation: write_vtp validates first). Points: positions x;
@@ -79,14 +91,7 @@ void write_vtp_document(std::ostream& os, const dem::particles<Real>& p, const s
   const std::size_t n = p.size();
   const char* real = detail::vtk_float_type<Real>();
   const detail::classic_locale numbers(os);
-  os << "<?xml version=\"1.0\"?>\n"
-        "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        "  <PolyData>\n";
-  if (std::isfinite(time)) {
-    os << "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">";
-    detail::put_number(os, time);
-    os << "</DataArray>\n    </FieldData>\n";
-  }
+  detail::vtp_head(os, time);
   os << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
      << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
         "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
@@ -138,14 +143,7 @@ void write_contact_vtp_document(std::ostream& os, const dem::particles<Real>& p,
   const std::size_t n = contacts.size();
   const char* real = detail::vtk_float_type<Real>();
   const detail::classic_locale numbers(os);
-  os << "<?xml version=\"1.0\"?>\n"
-        "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        "  <PolyData>\n";
-  if (std::isfinite(time)) {
-    os << "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">";
-    detail::put_number(os, time);
-    os << "</DataArray>\n    </FieldData>\n";
-  }
+  detail::vtp_head(os, time);
   os << "    <Piece NumberOfPoints=\"" << 2 * n << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << n
      << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
         "      <CellData Scalars=\"normal_force\">\n";
