@@ -227,6 +227,113 @@ TEST_CASE("protocol::initial configuration: N spheres without overlap at phi0 be
   CHECK(c3.particles.x != p.x);
 }
 
+TEST_CASE("protocol::spatial order: the free particles sorted by cells, every array with its particle") {
+  scene s;
+  s.n = 800;
+  // Which scenes sort: "auto" from spatial_order_min_particles particles on (free and wall).
+  CHECK_FALSE(protocol::orders_by_cells(scene{}));  // the default scene: 1000 + 2 x 100 particles
+  scene big;
+  big.n = 5000;
+  CHECK(protocol::total_particles(big) >= double(protocol::spatial_order_min_particles));
+  CHECK(protocol::orders_by_cells(big));
+  big.spatial_order = "placement";
+  CHECK_FALSE(protocol::orders_by_cells(big));
+  s.spatial_order = "cells";
+  CHECK(protocol::orders_by_cells(s));
+  scene bad;
+  bad.spatial_order = "morton";
+  CHECK(error_of([&] { bad.validate(); }) ==
+        "gelmech::protocol::scene: spatial_order = morton must be auto, cells or placement");
+
+  // Every array follows its particle: give each particle distinct values of every field (functions of its id).
+  auto c = protocol::make_initial_configuration(s);
+  auto& p = c.particles;
+  const std::size_t n = p.size();
+  auto value = [](std::int64_t id, int k) { return 0.001 * double(id) + 1e-7 * k; };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      p.v[3 * i + k] = value(p.id[i], k);
+      p.omega[3 * i + k] = value(p.id[i], 3 + k);
+      p.f[3 * i + k] = value(p.id[i], 6 + k);
+      p.torque[3 * i + k] = value(p.id[i], 9 + k);
+      p.image[3 * i + k] = static_cast<std::int32_t>(p.id[i] % 7) + k;
+    }
+    p.radius[i] = 0.5 + 1e-6 * double(p.id[i]);
+    p.mass[i] = 1 + 1e-5 * double(p.id[i]);
+    if (p.group[i] == protocol::network) p.group[i] = static_cast<std::int32_t>(10 + p.id[i] % 5);
+  }
+  const auto before = p;
+  protocol::order_by_cells(c);
+  REQUIRE(p.size() == n);
+  std::vector<std::size_t> where(n + 1);
+  for (std::size_t i = 0; i < n; ++i) where[static_cast<std::size_t>(before.id[i])] = i;
+  std::set<std::int64_t> ids(p.id.begin(), p.id.end());
+  CHECK(ids.size() == n);
+  std::size_t moved = 0, mismatched = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t o = where[static_cast<std::size_t>(p.id[i])];
+    moved += o != i;
+    bool same = p.radius[i] == before.radius[o] && p.mass[i] == before.mass[o] && p.mode[i] == before.mode[o] &&
+                p.group[i] == before.group[o];
+    for (int k = 0; k < 3; ++k)
+      same = same && p.x[3 * i + k] == before.x[3 * o + k] && p.v[3 * i + k] == before.v[3 * o + k] &&
+             p.omega[3 * i + k] == before.omega[3 * o + k] && p.f[3 * i + k] == before.f[3 * o + k] &&
+             p.torque[3 * i + k] == before.torque[3 * o + k] && p.image[3 * i + k] == before.image[3 * o + k];
+    mismatched += !same;
+  }
+  CHECK(mismatched == 0);
+  CHECK(moved > 700);  // the placement order is random: almost every free particle moves
+  // The wall layers keep their places after the free particles; the free ones run through the cells in order.
+  for (std::size_t i = s.n; i < n; ++i) CHECK(p.id[i] == before.id[i]);
+  const double L = c.side, nc = std::floor(L);
+  auto key = [&](std::size_t i) {
+    const double cx = std::min(nc - 1, std::floor(p.x[3 * i] * nc / L));
+    const double cy = std::min(nc - 1, std::floor(p.x[3 * i + 1] * nc / L));
+    return (std::floor(p.x[3 * i + 2]) * nc + cy) * nc + cx;
+  };
+  std::size_t descents = 0;
+  for (std::size_t i = 1; i < static_cast<std::size_t>(s.n); ++i) descents += key(i) < key(i - 1);
+  CHECK(descents == 0);
+}
+
+TEST_CASE("protocol::spatial order: the same physics in either order, to round-off") {
+  // The kernel keys its noise and its pair histories by id, so a reordered state runs the same trajectory up to
+  // the order of the force sums: after 3000 steps of compression (phi0 = 0.3, ~280 contacts at the end, Brownian
+  // noise, friction and rolling) the positions by id agree to 1e-11 D (measured 7.8e-14: round-off carried by the
+  // chaos of 3000 steps; the bound leaves a factor 128), while another noise seed moves them by 1.6 D.
+  scene s = tiny_scene();
+  s.phi0 = 0.3;  // dense enough for many contacts per particle within the 400 steps
+  s.phi_targets = {0.35};
+  const auto c0 = protocol::make_initial_configuration(s);
+  auto c1 = c0;
+  protocol::order_by_cells(c1);
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using sys_t = dem::system<law, dem::langevin<double>>;
+  auto run = [&](const protocol::initial_configuration& c, std::uint64_t seed) {
+    dem::settings<double> st;
+    st.dt = 0.05;
+    st.skin = s.skin;
+    const double kT = 1e-4;
+    sys_t sys(c.particles, c.box, protocol::law_params<law>(s), st, dem::langevin<double>({kT, 100.0, true, seed}));
+    sys.set_group_velocity(protocol::bottom_wall, {0, 0, 0.01});
+    sys.set_group_velocity(protocol::top_wall, {0, 0, -0.01});
+    sys.run(3000);
+    std::vector<double> x(3 * c.particles.size());
+    const auto& p = sys.state();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int k = 0; k < 3; ++k) x[3 * std::size_t(p.id[i] - 1) + k] = p.unwrapped(i, k, sys.domain());
+    return x;
+  };
+  const auto a = run(c0, 7), b = run(c1, 7), other = run(c0, 8);
+  double dab = 0, dother = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    dab = std::max(dab, std::abs(a[k] - b[k]));
+    dother = std::max(dother, std::abs(a[k] - other[k]));
+  }
+  CHECK(dab <= 1e-11);
+  CHECK(dother >= 1e-6);
+}
+
 TEST_CASE("protocol::consolidation: the first test's strains; a checkpoint continues bitwise") {
   const scene s = tiny_scene();
   using law = protocol::consolidation_law<contact::seed_convention>;

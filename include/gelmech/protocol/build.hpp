@@ -4,6 +4,7 @@
 // their centre planes are z = 0 and z = H0, and phi = N (pi/6) D^3 / (L^2 H) with H the gap between them.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -47,6 +48,53 @@ inline dem::box<double> scene_box(const scene& sc) {
   b.hi = {L, L, H + 1};
   b.periodic = {true, true, false};
   return b;
+}
+
+/// Whether a fresh run of the scene sorts its free particles by cells (spatial_order; "auto": from
+/// spatial_order_min_particles particles on).
+inline bool orders_by_cells(const scene& sc) {
+  if (sc.spatial_order == "cells") return true;
+  if (sc.spatial_order == "placement") return false;
+  return total_particles(sc) >= double(spatial_order_min_particles);
+}
+
+/// Reorders the free particles of c (every array; ids, positions and the wall layers after them unchanged) by cells
+/// of one diameter, z first, then y, then x, each cell in placement order: particles close in space become close
+/// in memory, so the pair loop of a large scene reads its partners from the caches instead of from anywhere in a
+/// state of tens of megabytes.
+inline void order_by_cells(initial_configuration& c) {
+  auto& p = c.particles;
+  std::size_t nfree = 0;
+  while (nfree < p.size() && p.mode[nfree] == dem::motion::free) ++nfree;
+  const double L = c.side;
+  const auto cells = static_cast<std::int64_t>(std::max(1.0, std::floor(L)));
+  const double inv = double(cells) / L;
+  std::vector<std::int64_t> key(nfree);
+  for (std::size_t i = 0; i < nfree; ++i) {
+    const auto cx = std::min(cells - 1, static_cast<std::int64_t>(p.x[3 * i] * inv));
+    const auto cy = std::min(cells - 1, static_cast<std::int64_t>(p.x[3 * i + 1] * inv));
+    const auto cz = static_cast<std::int64_t>(std::floor(p.x[3 * i + 2]));
+    key[i] = (cz * cells + cy) * cells + cx;
+  }
+  std::vector<std::size_t> perm(nfree);
+  for (std::size_t i = 0; i < nfree; ++i) perm[i] = i;
+  std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  auto apply = [&](auto& a, std::size_t width) {
+    const auto old = a;
+    for (std::size_t i = 0; i < nfree; ++i)
+      for (std::size_t k = 0; k < width; ++k) a[width * i + k] = old[width * perm[i] + k];
+  };
+  apply(p.id, 1);
+  apply(p.x, 3);
+  apply(p.v, 3);
+  apply(p.omega, 3);
+  apply(p.f, 3);
+  apply(p.torque, 3);
+  apply(p.image, 3);
+  apply(p.radius, 1);
+  apply(p.mass, 1);
+  apply(p.mode, 1);
+  apply(p.group, 1);
 }
 
 /// Random sequential placement (uniform, rejection of overlaps, a cell grid of side >= D for the overlap test).

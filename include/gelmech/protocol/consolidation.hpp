@@ -195,7 +195,9 @@ class consolidation {
   explicit consolidation(scene sc, progress_callback progress = {})
       : sc_(std::move(sc)), progress_(std::move(progress)) {
     set_run_constants();
-    sys_ = make_system(make_initial_configuration(sc_).particles);
+    auto c = make_initial_configuration(sc_);
+    if (orders_by_cells(sc_)) order_by_cells(c);
+    sys_ = make_system(std::move(c.particles));
     find_walls();
   }
 
@@ -583,6 +585,9 @@ class consolidation {
         break;
       }
       quiet = small;
+      // The relaxation of a tall sample runs for minutes: the progress line follows it window by window.
+      report("relax at phi " + short_number(m.phi_target), double(steps),
+             std::max(0.0, test_estimate(m.phi_target) - double(steps)), false);
     }
     set_wall_speed(0);
     m.relax_steps = steps;

@@ -22,6 +22,11 @@
 
 namespace gelmech::protocol {
 
+/// From this many particles on (free and wall), spatial_order "auto" sorts a fresh run's free particles by cells: the
+/// size from which the kernel runs its loops on threads (dem::settings::parallel_threshold) and from which, on the
+/// 2-core machine of docs/accuracy.md, the random order cost twice the sorted one per particle-step.
+inline constexpr std::size_t spatial_order_min_particles = 4096;
+
 /// Which epsd2 rolling lever the scene uses.
 enum class rolling_model {
   none,   ///< no rolling resistance (the code is not compiled into the run)
@@ -51,6 +56,12 @@ struct scene {
   // ---- time integration ----
   double dt_fraction = 0.25;     ///< dt / critical step of the law (the kernel refuses > 0.5)
   double skin = 0.3;             ///< neighbour skin [D]
+  /// Memory order of the free particles of a fresh run: "cells" (sorted once by cells of one diameter, z then y
+  /// then x: neighbours in space are neighbours in memory), "placement" (the random placement's order), or "auto"
+  /// (cells from spatial_order_min_particles particles on, where the state outgrows the caches; placement below,
+  /// so smaller scenes keep the trajectories of gelmech before the key). Ids, noise and physics are the same in
+  /// both orders; the sums over contacts run in another order, so trajectories differ at round-off level.
+  std::string spatial_order = "auto";
   // ---- protocol (SIMULATION PROCEDURE, stepwise compression/decompression) ----
   std::vector<double> phi_targets{0.12, 0.19, 0.24, 0.29, 0.34};  ///< volume fractions at which the network is tested
   double strain_increment = 1e-3;  ///< loading increment of the wall gap (the seed: O(1e-3))
@@ -171,6 +182,8 @@ struct scene {
     require_positive(where, "relax_stress", relax_stress);
     if (max_relax_steps < 0) throw_invalid_argument(where, "max_relax_steps", max_relax_steps, "must be >= 0");
     require_positive(where, "max_run_steps", max_run_steps);
+    if (spatial_order != "auto" && spatial_order != "cells" && spatial_order != "placement")
+      throw_invalid_argument(where, "spatial_order", spatial_order.c_str(), "must be auto, cells or placement");
     if (hold_method != "damped" && hold_method != "fire")
       throw_invalid_argument(where, "hold_method", hold_method.c_str(), "must be damped or fire");
     // Measured: FIRE holds relax to the damped holds' states up to dt_fraction = 0.3 and diverge from 0.35 on
@@ -225,9 +238,9 @@ inline rolling_model rolling_model_from(const std::string& s) {
 
 #define GELMECH_SCENE_FIELDS(X)                                                                                 \
   X(n) X(phi0) X(aspect) X(side) X(F0) X(kt) X(mu) X(mu_r) X(restitution) X(brownian) X(V_over_V0)              \
-  X(langevin_damp) X(gilabert_margin) X(V0) X(dt_fraction) X(skin) X(phi_targets) X(strain_increment)          \
-  X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment) X(recovery_tolerance)        \
-  X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
+  X(langevin_damp) X(gilabert_margin) X(V0) X(dt_fraction) X(skin) X(spatial_order) X(phi_targets)           \
+  X(strain_increment) X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment)         \
+  X(recovery_tolerance) X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
   X(equilibrium_window) X(max_hold_steps) X(hold_method) X(relax_stress) X(max_relax_steps) X(max_run_steps) X(gel_stress) X(wall_damp) X(seed)    \
   X(threads) X(snapshot) X(snapshot_every) X(snapshot_formats) X(log_every) X(name)
 
