@@ -15,3 +15,8 @@ gelmech_add_bench(bench_dem_kernels SOURCES bench_dem_kernels.cpp LIBS gelmech::
 # What each contact-law piece and thermostat costs on the gel state (issue 10 §4; docs/performance.md, "Model only
 # what a scene requires").
 gelmech_add_bench(bench_dem_pieces SOURCES bench_dem_pieces.cpp LIBS gelmech::dem)
+
+# The double and the float kernel on the gel state: cost and difference (issue 10, precision; docs/accuracy.md).
+add_executable(bench_dem_precision EXCLUDE_FROM_ALL bench_dem_precision.cpp)
+target_link_libraries(bench_dem_precision PRIVATE gelmech::dem CLI11::CLI11)
+add_dependencies(bench bench_dem_precision)
