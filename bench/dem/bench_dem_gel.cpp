@@ -71,13 +71,6 @@ double process_cpu_seconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 template <class Law, class Thermostat>
 result run_one(const scene& s, const typename Law::params& lp, const gel_parameters& g, Thermostat th, int threads,
                std::size_t steps, int sort_every, bool time_rebuild, const std::string& lanes) {

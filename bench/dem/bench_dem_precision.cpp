@@ -56,22 +56,12 @@ struct kernel {
   using thermostat = gm::dem::langevin<Real>;
   using system = gm::dem::system<law, thermostat>;
 
-  static std::unique_ptr<system> make(const scene& s, const gel_parameters& g, double skin, int threads) {
-    typename law::params p{};
-    p.normal.k_n = Real(g.k_n);
-    p.cohesion.F0 = Real(g.F0);
-    p.damping.gamma_n = Real(g.gamma_n);
-    p.damping.gamma_t = Real(g.gamma_t);
-    p.tangential.k_t = Real(g.k_t);
-    p.tangential.mu = Real(g.mu);
-    p.rolling.mu_r = Real(g.mu_r);
-    gm::dem::settings<Real> st;
-    st.dt = Real(g.dt);
-    st.skin = Real(skin);
-    st.max_dt_fraction = Real(1);
+  static std::unique_ptr<system> make(const scene& s, gel_parameters g, double skin, int threads) {
+    g.skin = skin;
+    auto st = make_settings<Real>(g, 0);
     st.threads = threads;
-    auto sys = std::make_unique<system>(convert<Real>(s.particles), convert<Real>(s.box), p, st,
-                                        thermostat({Real(g.kT()), Real(g.damp), true, g.seed}));
+    auto sys = std::make_unique<system>(convert<Real>(s.particles), convert<Real>(s.box), seed_params<Real>(g), st,
+                                        make_thermostat<Real>(g));
     sys->set_group_velocity(1, {0, 0, Real(g.V0)});
     sys->set_group_velocity(2, {0, 0, Real(-g.V0)});
     return sys;
@@ -84,20 +74,19 @@ struct observation {
   double sigma_top = 0;        ///< z force on the top layer / area
   double kinetic = 0;          ///< translational kinetic energy of the free particles
   double z = 0;                ///< mean coordination of the free particles
-  std::vector<double> x;       ///< unwrapped positions of the free particles (x + image L)
+  std::vector<double> x;       ///< unwrapped positions of the free particles
 };
 
 template <class System>
 observation observe(const System& sys, double area) {
   observation o;
   const auto& p = sys.state();
-  const auto& b = sys.domain();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.mode[i] == gm::dem::motion::free) {
       for (int k = 0; k < 3; ++k) {
         const double v = double(p.v[3 * i + k]);
         o.kinetic += 0.5 * double(p.mass[i]) * v * v;
-        o.x.push_back(double(p.x[3 * i + k]) + double(p.image[3 * i + k]) * double(b.length(k)));
+        o.x.push_back(double(p.unwrapped(i, k, sys.domain())));
       }
     } else if (p.group[i] == 2) {
       o.sigma_top += double(p.f[3 * i + 2]);
@@ -112,12 +101,6 @@ double rms_difference(const std::vector<double>& a, const std::vector<double>& b
   double s = 0;
   for (std::size_t k = 0; k < a.size(); ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
   return std::sqrt(s / double(a.size() / 3));
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 template <class Real>

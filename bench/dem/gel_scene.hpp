@@ -43,15 +43,17 @@ using seed_law = gm::contact::seed_law<double>;
 using lammps_law = gm::contact::lammps_law<double>;
 using thermostat = gm::dem::langevin<double>;
 
-inline seed_law::params seed_params(const gel_parameters& g) {
-  seed_law::params p{};
-  p.normal.k_n = g.k_n;
-  p.cohesion.F0 = g.F0;
-  p.damping.gamma_n = g.gamma_n;
-  p.damping.gamma_t = g.gamma_t;
-  p.tangential.k_t = g.k_t;
-  p.tangential.mu = g.mu;
-  p.rolling.mu_r = g.mu_r;
+/// The seed law's parameters of the gel, in any precision (bench_dem_precision runs the kernel in float too).
+template <class Real = double>
+typename gm::contact::seed_law<Real>::params seed_params(const gel_parameters& g) {
+  typename gm::contact::seed_law<Real>::params p{};
+  p.normal.k_n = Real(g.k_n);
+  p.cohesion.F0 = Real(g.F0);
+  p.damping.gamma_n = Real(g.gamma_n);
+  p.damping.gamma_t = Real(g.gamma_t);
+  p.tangential.k_t = Real(g.k_t);
+  p.tangential.mu = Real(g.mu);
+  p.rolling.mu_r = Real(g.mu_r);
   return p;
 }
 
@@ -71,18 +73,28 @@ inline lammps_law::params lammps_params(const gel_parameters& g) {
   return p;
 }
 
-inline thermostat make_thermostat(const gel_parameters& g) {
-  return thermostat({g.kT(), g.damp, true, g.seed});
+template <class Real = double>
+gm::dem::langevin<Real> make_thermostat(const gel_parameters& g) {
+  return gm::dem::langevin<Real>({Real(g.kT()), Real(g.damp), true, g.seed});
 }
 
-inline gm::dem::settings<double> make_settings(const gel_parameters& g, int sort_every) {
-  gm::dem::settings<double> s;
-  s.dt = g.dt;
-  s.skin = g.skin;
+template <class Real = double>
+gm::dem::settings<Real> make_settings(const gel_parameters& g, int sort_every) {
+  gm::dem::settings<Real> s;
+  s.dt = Real(g.dt);
+  s.skin = Real(g.skin);
   s.sort_every = sort_every;
   // dt = 0.05 is the seed's step; with z ~ 3-6 contacts the guard's default 0.5 x critical is too strict
-  s.max_dt_fraction = 1.0;
+  s.max_dt_fraction = Real(1);
   return s;
+}
+
+/// Median of a sample (the benchmarks' repetitions).
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 /// A configuration: particles (group 0 free, 1 bottom wall, 2 top wall) and the box.

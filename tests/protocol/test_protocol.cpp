@@ -299,11 +299,14 @@ TEST_CASE("protocol::spatial order: the free particles sorted by cells, every ar
 TEST_CASE("protocol::spatial order: the same physics in either order, to round-off") {
   // The kernel keys its noise and its pair histories by id, so a reordered state runs the same trajectory up to
   // the order of the force sums: after 3000 steps of compression (phi0 = 0.3, ~280 contacts at the end, Brownian
-  // noise, friction and rolling) the positions by id agree to 1e-11 D (measured 7.8e-14: round-off carried by the
-  // chaos of 3000 steps; the bound leaves a factor 128), while another noise seed moves them by 1.6 D.
+  // noise, friction and rolling) the positions by id agree to 1e-11 D (measured 8.9e-14: round-off carried by the
+  // chaos of 3000 steps; the bound leaves a factor 110), while another noise seed moves them by 1.5 D.
   scene s = tiny_scene();
-  s.phi0 = 0.3;  // dense enough for many contacts per particle within the 400 steps
+  s.phi0 = 0.3;  // dense enough for many contacts per particle within the 3000 steps
   s.phi_targets = {0.35};
+  s.kt = 0.7;  // every coefficient distinct (k_t != k_n, mu != mu_r)
+  s.mu = 0.4;
+  s.mu_r = 0.3;
   const auto c0 = protocol::make_initial_configuration(s);
   auto c1 = c0;
   protocol::order_by_cells(c1);
@@ -325,10 +328,11 @@ TEST_CASE("protocol::spatial order: the same physics in either order, to round-o
     return x;
   };
   const auto a = run(c0, 7), b = run(c1, 7), other = run(c0, 8);
-  double dab = 0, dother = 0;
+  double dab = 0, dother = 0;  // largest differences; a NaN is kept (it fails both checks)
   for (std::size_t k = 0; k < a.size(); ++k) {
-    dab = std::max(dab, std::abs(a[k] - b[k]));
-    dother = std::max(dother, std::abs(a[k] - other[k]));
+    const double d = std::abs(a[k] - b[k]), e = std::abs(a[k] - other[k]);
+    if (!(d <= dab)) dab = d;
+    if (!(e <= dother)) dother = e;
   }
   CHECK(dab <= 1e-11);
   CHECK(dother >= 1e-6);
