@@ -43,6 +43,26 @@ scene tiny_scene() {
   return s;
 }
 
+// The last target's test (its reports from seen[first] on, phase "test at phi 0.26"; total: the run's steps): from
+// its second increment on (the first one's report has only the estimate: a suspension's test ends at the second) and
+// while increments remain, its reports never say that nothing remains, and their estimate of the remaining steps is
+// within a factor of 3 of what actually remained (measured: 1.7-1.8 with the default window, the estimate's floor;
+// 0.38-0.78 with windows of 25 steps, from the test's own increments, where the estimate before this said 0).
+void check_last_test(const std::vector<protocol::progress_info>& seen, std::size_t first, double total) {
+  std::vector<const protocol::progress_info*> last_test;
+  for (std::size_t k = first; k < seen.size(); ++k)
+    if (seen[k].phase.find("test at phi 0.26") == 0) last_test.push_back(&seen[k]);
+  REQUIRE(last_test.size() >= 3);
+  for (std::size_t k = 1; k + 1 < last_test.size(); ++k) {
+    const double actual = total - last_test[k]->steps_done;
+    const double ratio = last_test[k]->steps_remaining / actual;
+    MESSAGE("report ", k, " of the last test: remaining ", last_test[k]->steps_remaining, " of ", actual);
+    CHECK(actual > 0);
+    CHECK(ratio >= 1.0 / 3);  // fails on NaN
+    CHECK(ratio <= 3.0);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("protocol::scene: the defaults are Table I and the Gilabert bound holds by the stated margin") {
@@ -472,6 +492,22 @@ TEST_CASE("protocol::consolidation: progress counts every step and estimates the
   CHECK(std::abs(double(m0.costs.compress.steps) - compress0) <= 1.0);
   CHECK(run_t::estimated_steps(s) > compress0);
   CHECK(seen[0].steps_done + seen[0].steps_remaining >= compress0);
+  check_last_test(seen, first, double(m0.costs.steps() + m1.costs.steps()));
+}
+
+TEST_CASE("protocol::consolidation: a test that outgrows its estimate is extrapolated from its own increments") {
+  // One target and windows of 25 steps: the protocol's estimate (four windows per hold) is far below the holds this
+  // test needs and no earlier test corrects it, so the remaining steps must come from the test's own increments.
+  scene s = tiny_scene();
+  s.phi_targets = {0.26};
+  s.equilibrium_window = 25;
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  std::vector<protocol::progress_info> seen;
+  run_t a(s, [&](const protocol::progress_info& p) { seen.push_back(p); });
+  const auto m0 = a.advance();
+  REQUIRE(m0.loading.size() > 3);  // gelled: the test runs all its increments
+  check_last_test(seen, 0, double(m0.costs.steps()));
 }
 
 TEST_CASE("protocol::consolidation: FIRE holds reach a static state the damped holds only approach") {

@@ -127,10 +127,11 @@ struct phi_measurement {
 
 /// A progress report of a run. Work is counted in steps (a probe's copy counts its own): steps_done so far (the
 /// targets done before a resume included, from their recorded costs) and an estimate of the steps that remain,
-/// from the protocol itself: the remaining compression exactly (travel / (V0 dt)), each remaining test as the mean
-/// of the tests of gelled targets done so far, or before there is one, as the protocol's increments, holds and
-/// probes up to the expected yield (docs/protocol.md, Progress). A caller turns steps into seconds with the run's
-/// measured step rate.
+/// from the protocol itself: the remaining compression exactly (travel / (V0 dt)), each remaining test from the
+/// gelled tests done so far (0.55 of the first while it is the only one, then the mean of those after it), or
+/// before there is one, as the protocol's increments, holds and probes up to the expected yield, holds scaled with
+/// the sample's height; the test in progress, from its own increments once it outgrows that (docs/protocol.md,
+/// Progress and ETA). A caller turns steps into seconds with the run's measured step rate.
 struct progress_info {
   std::string phase;            ///< e.g. "compress to phi 0.19", "test at phi 0.19, strain 0.004"
   double steps_done = 0;
@@ -434,34 +435,62 @@ class consolidation {
   // Steps of a target's test (relaxation, moves, holds, probes) from the protocol alone: the increments up to
   // beyond_yield times the expected yield strain (0.55 e_c of Eq. 15: the measured ratio is 0.4-0.9,
   // docs/reproduction.md), each about four windows of holding, and the probes every probe_every increments up to
-  // two past the yield (about min(6, amplitude / unload_increment) + 2 holds each), plus a relaxation.
+  // two past the yield (about min(6, amplitude / unload_increment) + 2 holds each), plus a relaxation. Four windows
+  // and the relaxation's 2000 steps are the default scene's measure; a taller sample relaxes longer (a hold ends
+  // when the stress has crossed the sample and both walls agree: a time that grows with the height), so both scale
+  // with the scene's initial gap over the default scene's (hold_scale; docs/protocol.md, Progress and ETA).
   double prior_test_steps() const { return prior_test_steps(sc_, dt_); }
+  static double hold_scale(const scene& sc) { return std::max(1.0, sc.initial_gap() / scene{}.initial_gap()); }
   static double prior_test_steps(const scene& sc, double dt) {
-    const double ec = theory::critical_strain(theory::particle_contact(1.0, sc.kt, sc.mu, sc.F0, 1.0));
     const double de = sc.strain_increment;
-    const double max_inc = std::floor(sc.max_test_strain / de + 1e-9);
-    const double n_yield = std::ceil(0.55 * ec / de);
-    const double n_inc = std::max(3.0, std::min(max_inc, std::ceil(sc.beyond_yield * n_yield)));
-    const double hold = 4.0 * sc.equilibrium_window;
+    const double n_yield = prior_yield_increments(sc);
+    const double n_inc = prior_increments(sc);
+    const double scale = hold_scale(sc);
+    const double hold = 4.0 * sc.equilibrium_window * scale;
     const double v = sc.increment_speed > 0 ? sc.increment_speed : sc.wall_speed();
     const double move = std::max(1.0, de * sc.gap_at(sc.max_phi()) / 2 / (v * dt));
     double probes = 0;
     if (sc.probe_every > 0)
       for (double k = sc.probe_every; k <= std::min(n_inc, n_yield + 2.0 * sc.probe_every); k += sc.probe_every)
         probes += (std::min(6.0, k * de / sc.unload_increment) + 2) * (hold + move);
-    return 2000.0 + n_inc * (move + hold) + probes;
+    return 2000.0 * scale + n_inc * (move + hold) + probes;
   }
-  // The test of target phi: the protocol's estimate, or, once a gelled target was tested, that test's steps scaled
-  // by (phi_tested / phi)^4 (holds relax about as fast as the modulus grows, E ~ phi^4), but not below the
-  // protocol's estimate (holds cannot end before their windows).
-  double test_estimate(double phi) const {
+  // The prior's increments up to the expected yield strain (0.55 e_c), and up to the end of the test (beyond_yield
+  // times that, at least 3, at most max_test_strain).
+  static double prior_yield_increments(const scene& sc) {
+    const double ec = theory::critical_strain(theory::particle_contact(1.0, sc.kt, sc.mu, sc.F0, 1.0));
+    return std::ceil(0.55 * ec / sc.strain_increment);
+  }
+  static double prior_increments(const scene& sc) {
+    const double max_inc = std::floor(sc.max_test_strain / sc.strain_increment + 1e-9);
+    return std::max(3.0, std::min(max_inc, std::ceil(sc.beyond_yield * prior_yield_increments(sc))));
+  }
+  // The test of target phi: the protocol's estimate, or, once gelled targets were tested, what they cost, but not
+  // below the protocol's estimate (holds cannot end before their windows). The first gelled target, nearest the gel
+  // point, relaxes slowest: while it is the only one, a later test is estimated at first_gelled_share of it (the
+  // second gelled test over the first measured 0.41-0.68, median 0.55, in 6 of 7 runs at N = 1000-20000; the
+  // seventh, 3.7); from the second on, as the mean of the gelled tests after the first (they stay within about 2x
+  // of one another; docs/protocol.md, Progress and ETA).
+  static constexpr double first_gelled_share = 0.55;
+  double test_estimate() const {
     const double prior = prior_test_steps();
-    for (std::size_t k = done_targets_.size(); k-- > 0;)
-      if (done_targets_[k].second) {
-        const auto& c = done_targets_[k].first;
-        const double steps = double(c.relax.steps + c.moves.steps + c.holds.steps + c.probes.steps);
-        return std::max(prior, steps * std::pow(sc_.phi_targets[k] / phi, 4));
+    double sum = 0;
+    int n = 0;
+    bool first = true;
+    double first_steps = 0;
+    for (const auto& [c, gelled] : done_targets_) {
+      if (!gelled) continue;
+      const double steps = double(c.relax.steps + c.moves.steps + c.holds.steps + c.probes.steps);
+      if (first) {
+        first_steps = steps;
+        first = false;
+      } else {
+        sum += steps;
+        ++n;
       }
+    }
+    if (n > 0) return std::max(prior, sum / n);
+    if (!first) return std::max(prior, first_gelled_share * first_steps);
     return prior;
   }
   // Compression steps from the gap H to the target phi at V0 (both walls move: travel (H - H_target) / 2).
@@ -482,10 +511,10 @@ class consolidation {
     for (const auto& t : done_targets_) done += double(t.first.steps());
     p.steps_done = done + double(costs_.steps()) + stage_done;
     const auto& targets = sc_.phi_targets;
-    double left = stage_left + (test_ahead ? test_estimate(targets[next_]) : 0.0);
+    double left = stage_left + (test_ahead ? test_estimate() : 0.0);
     double gap = sc_.gap_at(targets[next_]);
     for (std::size_t k = next_ + 1; k < targets.size(); ++k) {
-      left += compression_steps(gap, targets[k]) + test_estimate(targets[k]);
+      left += compression_steps(gap, targets[k]) + test_estimate();
       gap = sc_.gap_at(targets[k]);
     }
     p.steps_remaining = left;
@@ -587,13 +616,13 @@ class consolidation {
       quiet = small;
       // The relaxation of a tall sample runs for minutes: the progress line follows it window by window.
       report("relax at phi " + short_number(m.phi_target), double(steps),
-             std::max(0.0, test_estimate(m.phi_target) - double(steps)), false);
+             std::max(0.0, test_estimate() - double(steps)), false);
     }
     set_wall_speed(0);
     m.relax_steps = steps;
     m.relaxed = ok;
     report("relax at phi " + short_number(m.phi_target), double(steps),
-           std::max(0.0, test_estimate(m.phi_target) - double(steps)), false);
+           std::max(0.0, test_estimate() - double(steps)), false);
   }
 
   // Holds the walls fixed until static equilibrium: every window steps, |s_top - s_bottom| <= rtol |s| + atol
@@ -743,6 +772,7 @@ class consolidation {
     }
     record_structure(m);
     m.energies_before = energies(*sys_);
+    const double base = test_steps();  // the relaxation and the hold at zero strain
     double modulus = 0;  // running estimate from the first increments, for the offset criterion
     for (int k = 1; k <= max_inc; ++k) {
       const double strain = k * de;
@@ -768,21 +798,37 @@ class consolidation {
         const bool first = m.probes.empty() || !std::isfinite(m.probes.front().residual_strain);
         m.probes.push_back(decompress(h_ref, strain, first ? e0 : m.probes.front().residual_strain, first));
       }
-      const double tested = double(costs_.relax.steps + costs_.moves.steps + costs_.holds.steps + costs_.probes.steps);
-      report("test at phi " + short_number(m.phi_target) + ", strain " + short_number(strain), 0.0,
-             std::max(0.0, test_estimate(m.phi_target) - tested), false);
       // Past the offset yield by the factor beyond_yield: the curve fell below the offset line E (e - offset)
       // at some strain e_y and the strain reached beyond_yield e_y.
-      if (k > 3 && modulus > 0) {
-        double ey = 0;
+      double ey = 0;
+      if (k > 3 && modulus > 0)
         for (const auto& q : m.loading)
           if (q.strain > sc_.offset && q.sigma() < modulus * (q.strain - sc_.offset)) {
             ey = q.strain;
             break;
           }
-        if (ey > 0 && strain >= sc_.beyond_yield * ey) break;
-      }
+      const double tested = test_steps();
+      report("test at phi " + short_number(m.phi_target) + ", strain " + short_number(strain), 0.0,
+             test_left(tested, tested - base, k, ey), false);
+      if (ey > 0 && strain >= sc_.beyond_yield * ey) break;
     }
+  }
+
+  double test_steps() const {
+    return double(costs_.relax.steps + costs_.moves.steps + costs_.holds.steps + costs_.probes.steps);
+  }
+
+  // Steps left of the test in progress after increment k (tested: its steps so far, of which `increments` after the
+  // hold at zero strain; ey: the offset yield strain once seen, else 0): the estimate's remainder, or, when more,
+  // the increments still to come (up to beyond_yield ey once the yield is seen, else the prior's count) at the mean
+  // cost of the increments so far, probes included. From k = 2 only: the test of a suspension ends there.
+  double test_left(double tested, double increments, int k, double ey) const {
+    const double left = std::max(0.0, test_estimate() - tested);
+    if (k < 2) return left;
+    const double max_inc = std::floor(sc_.max_test_strain / sc_.strain_increment + 1e-9);
+    const double end = ey > 0 ? std::ceil(sc_.beyond_yield * ey / sc_.strain_increment - 1e-9)
+                              : std::max(prior_increments(sc_), double(k + 1));
+    return std::max(left, increments / k * std::max(0.0, std::min(max_inc, end) - k));
   }
 
   // A copy of the loaded network unloads in steps until its stress falls to zero.
