@@ -2,10 +2,11 @@
 """Tabulates gelmech-test-knobs' tests.csv: for each variant of the test stage, tested from the same relaxed states
 as the reference variant, the error of each measured quantity (relative difference from the reference on the same
 state; rms and largest over states) and the test's cost (steps and seconds, relative to the default variant).
-Writes <out>/test_knobs.csv (per variant and quantity), <out>/test_knobs.md (the markdown table of docs/accuracy.md)
-and <out>/test_knobs_pareto.png (the largest error of E, eps_y and P_Y against the test's cost).
+Writes <out>/<name>.csv (per variant and quantity), <out>/<name>.md (the markdown table of docs/accuracy.md)
+and <out>/<name>_pareto.png (the largest error of E, eps_y and P_Y against the test's cost); <name> is test_knobs
+unless --name says otherwise (docs/accuracy.md: test_presets for the presets' run).
 
-Usage: test_knobs_report.py <tests.csv> <out dir> [--reference reference] [--default default]"""
+Usage: test_knobs_report.py <tests.csv> <out dir> [--reference reference] [--default default] [--name test_knobs]"""
 import argparse
 import csv
 import math
@@ -41,6 +42,7 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--reference", default="reference")
     ap.add_argument("--default", default="default")
+    ap.add_argument("--name", default="test_knobs", help="the output files' stem")
     a = ap.parse_args()
     with open(a.tests, newline="", encoding="utf-8") as f:
         rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
@@ -87,7 +89,7 @@ def main():
                              "unconverged_holds": cost[v]["unconverged"]})
     os.makedirs(a.out, exist_ok=True)
     cols = list(out_rows[0].keys())
-    with open(os.path.join(a.out, "test_knobs.csv"), "w", newline="", encoding="utf-8") as f:
+    with open(os.path.join(a.out, a.name + ".csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         for r in out_rows:
@@ -105,7 +107,7 @@ def main():
             cells.append(c)
         lines.append("| %s | %.3g (%.2f) | %d | %s |" % (v, cost[v]["steps"], cost[v]["steps"] / base["steps"],
                                                        cost[v]["unconverged"], " | ".join(cells)))
-    with open(os.path.join(a.out, "test_knobs.md"), "w", encoding="utf-8") as f:
+    with open(os.path.join(a.out, a.name + ".md"), "w", encoding="utf-8") as f:
         f.write("%d states (runs x targets) tested by every variant; errors relative to '%s' on the same state.\n\n"
                 % (len(states), a.reference) + "\n".join(lines) + "\n")
     try:
@@ -129,7 +131,7 @@ def main():
             ax.set_ylabel("largest |error| of %s over states [%%]" % n)
             ax.set_title("%s: test-stage settings on identical states" % n, fontsize=9)
             ax.grid(True, which="both", lw=0.3, alpha=0.5)
-        fig.savefig(os.path.join(a.out, "test_knobs_pareto.png"), dpi=110, bbox_inches="tight")
+        fig.savefig(os.path.join(a.out, a.name + "_pareto.png"), dpi=110, bbox_inches="tight")
     except ImportError:
         print("test_knobs_report: matplotlib not available: no plot", file=sys.stderr)
     print("test_knobs_report: %d variants, %d states; wrote %s" % (len(order), len(states), a.out))
