@@ -97,9 +97,9 @@ struct stage_cost {
 /// (wall moves), the holds at each loading point, and the decompression probes (moves and holds of the copies).
 struct target_costs {
   stage_cost compress, relax, moves, holds, probes;
-  std::uint64_t steps() const noexcept {
-    return compress.steps + relax.steps + moves.steps + holds.steps + probes.steps;
-  }
+  std::uint64_t steps() const noexcept { return compress.steps + test_steps(); }
+  /// The test's steps: everything after the compression (relaxation, moves, holds, probes).
+  std::uint64_t test_steps() const noexcept { return relax.steps + moves.steps + holds.steps + probes.steps; }
   double seconds() const noexcept {
     return compress.seconds + relax.seconds + moves.seconds + holds.seconds + probes.seconds;
   }
@@ -480,7 +480,7 @@ class consolidation {
     double first_steps = 0;
     for (const auto& [c, gelled] : done_targets_) {
       if (!gelled) continue;
-      const double steps = double(c.relax.steps + c.moves.steps + c.holds.steps + c.probes.steps);
+      const double steps = double(c.test_steps());
       if (first) {
         first_steps = steps;
         first = false;
@@ -511,10 +511,11 @@ class consolidation {
     for (const auto& t : done_targets_) done += double(t.first.steps());
     p.steps_done = done + double(costs_.steps()) + stage_done;
     const auto& targets = sc_.phi_targets;
-    double left = stage_left + (test_ahead ? test_estimate() : 0.0);
+    const double test = test_estimate();  // the same for every test to come
+    double left = stage_left + (test_ahead ? test : 0.0);
     double gap = sc_.gap_at(targets[next_]);
     for (std::size_t k = next_ + 1; k < targets.size(); ++k) {
-      left += compression_steps(gap, targets[k]) + test_estimate();
+      left += compression_steps(gap, targets[k]) + test;
       gap = sc_.gap_at(targets[k]);
     }
     p.steps_remaining = left;
@@ -814,9 +815,7 @@ class consolidation {
     }
   }
 
-  double test_steps() const {
-    return double(costs_.relax.steps + costs_.moves.steps + costs_.holds.steps + costs_.probes.steps);
-  }
+  double test_steps() const { return double(costs_.test_steps()); }
 
   // Steps left of the test in progress after increment k (tested: its steps so far, of which `increments` after the
   // hold at zero strain; ey: the offset yield strain once seen, else 0): the estimate's remainder, or, when more,
