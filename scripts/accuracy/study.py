@@ -2,8 +2,10 @@
 """Runs the accuracy study of docs/accuracy.md: the consolidation experiment (gelmech-consolidate) once per
 variant of variants.json (a reference and one or more knobs changed from a base), for the same attractions and
 seeds, each into <out>/<variant>/ (a results folder with costs.csv). A variant whose folder is complete and was made
-by the same command is skipped, so an interrupted study continues where it stopped; report.py then compares the
-variants with the reference.
+by the same command is skipped, and one that was interrupted (its <out>/<variant>.work/ is there) is continued from
+its checkpoints (gelmech-consolidate --resume; its costs.csv then counts the wall time of the last part only, its
+steps are whole), so an interrupted study continues where it stopped; report.py then compares the variants with the
+reference.
 
 Usage: study.py <gelmech-consolidate> <out dir> [--variants a,b,...] [--group NAME] [--jobs 2] [--dry-run]
 
@@ -85,9 +87,13 @@ def main():
         print("study: %-22s %s" % (v["name"], " ".join(shlex.quote(c) for c in cmd)), flush=True)
         if a.dry_run:
             continue
+        run = cmd
+        if os.path.isfile(os.path.join(out_dir + ".work", ".gelmech-owned")):
+            run = cmd + ["--resume"]
+            print("study: %-22s continues from %s.work/" % (v["name"], out_dir), flush=True)
         t0 = time.time()
-        with open(out_dir + ".log", "w", encoding="utf-8") as log:
-            rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+        with open(out_dir + ".log", "a" if run is not cmd else "w", encoding="utf-8") as log:
+            rc = subprocess.call(run, stdout=log, stderr=subprocess.STDOUT)
         if rc != 0:
             print("study: %-22s FAILED (exit %d, see %s.log)" % (v["name"], rc, out_dir), flush=True)
             failed.append(v["name"])

@@ -1,6 +1,8 @@
 // A contact law composed at compile time: normal + cohesion + damping + tangential + rolling. Every piece but
 // the normal one may be an empty `none` type; an absent piece adds no history, no coefficients and no code
-// (`if constexpr`), which tests prove with static_assert on history_size and sizeof(coeffs).
+// (`if constexpr`), which tests prove with static_assert on history_size and sizeof(coeffs). Each slot's contract
+// is contact/slots.hpp, checked here at compile time; callers ask the law (normal_stiffness, damping, ...), never
+// a piece's fields.
 #pragma once
 
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "gelmech/contact/detail/vector_ops.hpp"
 #include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/rolling/none.hpp"
+#include "gelmech/contact/slots.hpp"
 #include "gelmech/contact/tangential/none.hpp"
 #include "gelmech/contact/types.hpp"
 
@@ -38,6 +41,9 @@ template <class Normal, class Cohesion = cohesion::none<typename Normal::real>,
           class Rolling = rolling::none<typename Normal::real>>
 struct law {
   using real = typename Normal::real;
+  static_assert(slots::check_normal<real, Normal>::value && slots::check_cohesion<real, Cohesion>::value &&
+                slots::check_damping<real, Damping>::value && slots::check_tangential<real, Tangential>::value &&
+                slots::check_rolling<real, Rolling>::value);
   using normal_type = Normal;
   using cohesion_type = Cohesion;
   using damping_type = Damping;
@@ -76,10 +82,35 @@ struct law {
   static coeffs mix(const params& p) {
     coeffs c{Normal::mix(p.normal), Cohesion::mix(p.cohesion), Damping::mix(p.damping),
              Tangential::mix(p.tangential), {}};
-    real k_t = 0;
-    if constexpr (Tangential::present) k_t = c.tangential.k_t;
-    c.rolling = Rolling::mix(p.rolling, k_t);
+    c.rolling = Rolling::mix(p.rolling, tangential_stiffness(c));
     return c;
+  }
+
+  /// Tangent normal stiffness dF_n^e/d delta at overlap delta [force/length] (the normal piece's answer).
+  static real normal_stiffness(const coeffs& c, real delta) noexcept { return Normal::stiffness(c.normal, delta); }
+  /// Stiffness of the tangential spring [force/length]; 0 for a frictionless law.
+  static real tangential_stiffness(const coeffs& c) noexcept {
+    if constexpr (Tangential::present) {
+      return Tangential::stiffness(c.tangential);
+    } else {
+      return real(0);
+    }
+  }
+  /// Stiffness of the rolling spring of a contact [force length / rad]; 0 for a free-rolling law.
+  static real rolling_stiffness(const coeffs& c, const pair_state<real>& s) noexcept {
+    if constexpr (Rolling::present) {
+      return Rolling::stiffness(c.rolling, s);
+    } else {
+      return real(0);
+    }
+  }
+  /// Viscous rates per unit effective mass [1/t]; zero for an undamped law.
+  static damping_rates<real> damping(const coeffs& c) noexcept {
+    if constexpr (Damping::present) {
+      return Damping::rates(c.damping);
+    } else {
+      return {};
+    }
   }
 
 #if GELMECH_HAS_LANES

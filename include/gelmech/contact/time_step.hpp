@@ -45,7 +45,8 @@ struct pair_matrices {
 
 template <class Law>
 pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c, const sphere_species<typename Law::real>& a,
-                                                  const sphere_species<typename Law::real>& b) {
+                                                  const sphere_species<typename Law::real>& b,
+                                                  typename Law::real overlap) {
   using Real = typename Law::real;
   using Row = Eigen::Matrix<Real, 1, 12>;
   pair_matrices<Real> pm;
@@ -65,13 +66,10 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
   Row gn = Row::Zero();
   gn(2) = -1;
   gn(8) = 1;
-  pm.Kn = c.normal.k_n * gn.transpose() * gn;
-  Real gamma_n = 0, gamma_t = 0;
-  if constexpr (Law::damping_type::present) {
-    gamma_n = c.damping.gamma_n;
-    gamma_t = c.damping.gamma_t;
-  }
-  pm.C = gamma_n * m_eff * gn.transpose() * gn;
+  pm.Kn = Law::normal_stiffness(c, overlap) * gn.transpose() * gn;
+  const damping_rates<Real> gamma = Law::damping(c);
+  const Real k_t = Law::tangential_stiffness(c);
+  pm.C = gamma.normal * m_eff * gn.transpose() * gn;
   // Slip of the contact points (i minus j) along x and y: v_rel - (R_i w_i + R_j w_j) x n.
   for (int t = 0; t < 2; ++t) {
     Row gt = Row::Zero();
@@ -82,8 +80,8 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
     const Real sgn = (t == 0) ? Real(-1) : Real(1);
     gt(3 + w) = sgn * a.radius;
     gt(9 + w) = sgn * b.radius;
-    if constexpr (Law::tangential_type::present) pm.Kt += c.tangential.k_t * gt.transpose() * gt;
-    pm.C += gamma_t * m_eff * gt.transpose() * gt;
+    if constexpr (Law::tangential_type::present) pm.Kt += k_t * gt.transpose() * gt;
+    pm.C += gamma.tangential * m_eff * gt.transpose() * gt;
     if constexpr (Law::rolling_type::present) {
       // Relative rolling rotation (theta_i - theta_j) about x and y.
       Row gr = Row::Zero();
@@ -94,7 +92,7 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
       s.radius_j = b.radius;
       s.m_eff = m_eff;
       s.r_eff = a.radius * b.radius / (a.radius + b.radius);
-      const Real k_r = Law::rolling_type::stiffness(c.rolling, s);
+      const Real k_r = Law::rolling_stiffness(c, s);
       pm.Kr += k_r * gr.transpose() * gr;
     }
   }
@@ -104,15 +102,26 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
 }  // namespace detail
 
 /// Critical time step of `Law` (coefficients c) for contacts between the given species (all pairs are checked;
-/// the lightest pair decides). Throws gelmech::invalid_argument for an empty set or non-positive radius/mass.
+/// the lightest pair decides), with the springs linearised at `overlap` [D] (the law's normal_stiffness there:
+/// any overlap for a Hookean law; for a stiffening one such as Hertz, the largest overlap the scene reaches).
+/// Throws gelmech::invalid_argument for an empty set, non-positive radius/mass/safety, a negative overlap, or a
+/// normal stiffness that is not > 0 at that overlap.
 template <class Law>
 time_step_limit<typename Law::real> critical_time_step(const typename Law::coeffs& c,
                                                        const std::vector<sphere_species<typename Law::real>>& species,
-                                                       typename Law::real safety = typename Law::real(0.25)) {
+                                                       typename Law::real safety = typename Law::real(0.25),
+                                                       typename Law::real overlap = typename Law::real(0)) {
   using Real = typename Law::real;
   constexpr const char* where = "gelmech::contact::critical_time_step";
   if (species.empty()) throw invalid_argument(std::string(where) + ": species is empty");
   require_positive(where, "safety", safety);
+  require_nonnegative(where, "overlap", overlap);
+  const Real k_n = Law::normal_stiffness(c, overlap);
+  if (!(k_n > Real(0)))
+    throw_invalid_argument(where, "overlap", overlap,
+                           ("gives the normal stiffness " + std::to_string(double(k_n)) +
+                            ", which must be > 0: give the largest overlap the scene reaches")
+                               .c_str());
   for (const auto& sp : species) {
     require_positive(where, "radius", sp.radius);
     require_positive(where, "mass", sp.mass);
@@ -122,7 +131,7 @@ time_step_limit<typename Law::real> critical_time_step(const typename Law::coeff
   time_step_limit<Real> best{std::numeric_limits<Real>::infinity(), 0, 0, "none", 0};
   for (std::size_t a = 0; a < species.size(); ++a) {
     for (std::size_t b = a; b < species.size(); ++b) {
-      const auto pm = detail::linearised_pair<Law>(c, species[a], species[b]);
+      const auto pm = detail::linearised_pair<Law>(c, species[a], species[b], overlap);
       const Eigen::Matrix<Work, 12, 12> K = (pm.Kn + pm.Kt + pm.Kr).template cast<Work>();
       const Eigen::Matrix<Work, 12, 12> M = pm.M.template cast<Work>();
       Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<Work, 12, 12>> es(K, M);

@@ -29,6 +29,14 @@ struct pair_state {
   Real dt;             ///< time step [t]
 };
 
+/// Viscous damping rates of a contact per unit effective mass [1/t]: a damping piece's answer to the time step
+/// (damping force -rate m_eff v along the normal and in the tangential plane).
+template <class Real>
+struct damping_rates {
+  Real normal = 0;
+  Real tangential = 0;
+};
+
 /// What a law returns for one contact. The force acts on i; j receives -force (Newton's third law).
 /// The scalar normal parts are kept so later pieces (the Coulomb and rolling caps) and observers can use them.
 template <class Real>

@@ -26,6 +26,7 @@ struct lammps_table {
   struct coeffs {
     Real F0, innersq, delta, invdelta;
   };
+  static constexpr bool lanes_supported = false;  // scalar only: an engine-comparison piece, not a production law
   static coeffs mix(const params& p) {
     constexpr const char* where = "gelmech::contact::cohesion::lammps_table";
     require_nonnegative(where, "F0", p.F0);

@@ -36,6 +36,8 @@ struct viscous {
     out.fn_damping = -c.gamma_n * s.m_eff * detail::dot3(s.v_rel, s.n);
   }
   static Real tangential(const coeffs& c, const pair_state<Real>& s) noexcept { return c.gamma_t * s.m_eff; }
+  /// The rates per unit effective mass (gamma_n, gamma_t) [1/t], for the time step.
+  static damping_rates<Real> rates(const coeffs& c) noexcept { return {c.gamma_n, c.gamma_t}; }
 #if GELMECH_HAS_LANES
   static constexpr bool lanes_supported = true;
   template <int W>

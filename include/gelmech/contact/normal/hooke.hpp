@@ -35,6 +35,8 @@ struct hooke {
     out.fn_elastic = c.k_n * s.delta;
   }
 #endif
+  /// Tangent stiffness dF_n^e/d delta at overlap delta [force/length]: k_n at every overlap.
+  static Real stiffness(const coeffs& c, Real /*delta*/) noexcept { return c.k_n; }
   /// Elastic energy stored in the normal spring, k_n delta^2 / 2.
   static Real energy(const coeffs& c, Real delta) noexcept { return Real(0.5) * c.k_n * delta * delta; }
 };

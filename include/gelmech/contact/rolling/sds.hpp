@@ -27,6 +27,7 @@ struct sds {
   struct coeffs {
     Real k_R, gamma_R, mu_R;
   };
+  static constexpr bool lanes_supported = false;  // scalar only (LIGGGHTS' sds is not the seed's law)
   static coeffs mix(const params& p, Real /*k_t*/) {
     require_positive("gelmech::contact::rolling::sds", "k_R", p.k_R);
     require_nonnegative("gelmech::contact::rolling::sds", "gamma_R", p.gamma_R);

@@ -34,6 +34,9 @@ struct cundall_strack {
     return {p.k_t, p.mu};
   }
 
+  /// Stiffness of the tangential spring [force/length] (the time step's k_t; epsd2's k_r = k_t lever^2).
+  static Real stiffness(const coeffs& c) noexcept { return c.k_t; }
+
   /// Relative tangential velocity of the contact points (i minus j).
   static vec3<Real> slip_velocity(const pair_state<Real>& s) noexcept {
     Real lever_i = s.radius_i, lever_j = s.radius_j;
