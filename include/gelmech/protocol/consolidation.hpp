@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "gelmech/analysis/contact_energies.hpp"
 #include "gelmech/contact.hpp"
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/langevin.hpp"
@@ -80,12 +81,9 @@ struct probe {
   bool recovered = false;               ///< |residual - the first probe's residual| <= recovery_tolerance
 };
 
-/// Elastic energy of one contact (normal, tangential, rolling springs).
-struct contact_energy {
-  std::int64_t id_i = 0, id_j = 0;
-  double normal = 0, tangential = 0, rolling = 0;
-  double elastic() const noexcept { return normal + tangential + rolling; }
-};
+/// Elastic energy of one contact (normal, tangential, rolling springs): the analysis module's record (its indices
+/// i, j are the system's at the time; a measurement file keeps the ids only).
+using contact_energy = analysis::contact_energy<double>;
 
 /// Steps and wall time of one stage of the protocol (a probe's copy of the system counts its own steps).
 struct stage_cost {
@@ -721,22 +719,6 @@ class consolidation {
     s.set_group_velocity(top_wall, {0, 0, 0});
   }
 
-  std::vector<contact_energy> energies(const system_type& s) const {
-    std::vector<contact_energy> out;
-    const auto& p = s.state();
-    s.for_each_contact([&](std::size_t i, std::size_t j, const auto& ps, const auto&, const double* h) {
-      const auto e = Law::energy(s.coeffs(), ps, h);
-      contact_energy c;
-      c.id_i = p.id[i];
-      c.id_j = p.id[j];
-      c.normal = e.normal;
-      c.tangential = e.tangential;
-      c.rolling = e.rolling;
-      out.push_back(c);
-    });
-    return out;
-  }
-
   void record_structure(phi_measurement& m) const {
     const auto& p = sys_->state();
     m.gap = gap();
@@ -772,7 +754,7 @@ class consolidation {
       m.loading.push_back(hold(*sys_, 0.0));
     }
     record_structure(m);
-    m.energies_before = energies(*sys_);
+    m.energies_before = analysis::contact_energies(*sys_);
     const double base = test_steps();  // the relaxation and the hold at zero strain
     double modulus = 0;  // running estimate from the first increments, for the offset criterion
     for (int k = 1; k <= max_inc; ++k) {
@@ -786,7 +768,7 @@ class consolidation {
         m.loading.push_back(hold(*sys_, strain));
       }
       if (k == 2 && !shows_modulus(m.loading[0].sigma(), m.loading[2].sigma(), sc_.gel_stress)) break;
-      if (k == 1) m.energies_after = energies(*sys_);
+      if (k == 1) m.energies_after = analysis::contact_energies(*sys_);
       if (k <= 3) modulus = (m.loading.back().sigma() - m.loading.front().sigma()) / strain;
       // Probes until two in a row fail to recover (the yield strain is then bracketed; later probes only cost).
       const bool probing = m.probes.size() < 2 || m.probes[m.probes.size() - 1].recovered ||

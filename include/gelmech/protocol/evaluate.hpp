@@ -8,10 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <string>
 #include <unordered_map>
-#include <utility>
 #include <vector>
 
 #include "gelmech/analysis.hpp"
@@ -192,33 +190,29 @@ inline phi_properties evaluate_phi(const phi_measurement& m, const run_output& r
     }
   }
   // Load-bearing fraction: contacts carrying 95 % of the elastic-energy rise of the first increment (RESULTS: Fig. 8).
+  // The analysis module's one-call form (contacts matched by their unordered pair of ids: analysis::energy_changes).
   if (p.gelled && !m.energies_after.empty()) {
-    std::map<std::pair<std::int64_t, std::int64_t>, double> before;
-    for (const auto& e : m.energies_before) before[{e.id_i, e.id_j}] = e.elastic();
     std::unordered_map<std::int64_t, std::size_t> index;
     for (std::size_t k = 0; k < m.ids.size(); ++k) index[m.ids[k]] = k;
     const std::size_t n_free = m.ids.size();
-    std::vector<double> rises;
-    std::vector<std::pair<std::size_t, std::size_t>> ends;
-    // Endpoints index free particles 0..n_free-1; a wall particle maps to n_free (not counted).
-    auto slot = [&](std::int64_t id) {
-      const auto it = index.find(id);
-      return it == index.end() ? n_free : it->second;
+    // Endpoints index free particles 0..n_free-1 (the order of m.ids); a wall particle maps to n_free (not counted).
+    auto by_slot = [&](std::vector<contact_energy> es) {
+      auto slot = [&](std::int64_t id) {
+        const auto it = index.find(id);
+        return it == index.end() ? n_free : it->second;
+      };
+      for (auto& e : es) {
+        e.i = slot(e.id_i);
+        e.j = slot(e.id_j);
+      }
+      return es;
     };
-    for (const auto& e : m.energies_after) {
-      const auto it = before.find({e.id_i, e.id_j});
-      rises.push_back(e.elastic() - (it == before.end() ? 0.0 : it->second));
-      ends.push_back({slot(e.id_i), slot(e.id_j)});
-    }
     std::vector<bool> counted(n_free + 1, true);
     counted[n_free] = false;
-    try {
-      const auto lb = analysis::load_bearing(rises, ends, counted);
-      if (lb.loaded) {
-        p.alpha_contacts = lb.contact_fraction;
-        p.alpha_particles = lb.particle_fraction;
-      }
-    } catch (const std::exception&) {
+    const auto lb = analysis::load_bearing(by_slot(m.energies_before), by_slot(m.energies_after), counted);
+    if (lb.loaded) {
+      p.alpha_contacts = lb.contact_fraction;
+      p.alpha_particles = lb.particle_fraction;
     }
   }
   return p;
