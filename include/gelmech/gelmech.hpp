@@ -6,4 +6,5 @@
 #include "gelmech/core.hpp"
 #include "gelmech/dem.hpp"
 #include "gelmech/io.hpp"
+#include "gelmech/numerics.hpp"
 #include "gelmech/theory.hpp"

@@ -17,7 +17,7 @@ TEST_CASE_TEMPLATE("analysis::student_t_factor: tabulated quantiles", T, float, 
   CHECK(student_t_factor<T>(1, T(0.95)) == doctest::Approx(12.70620474).epsilon(1e-6));
   CHECK(student_t_factor<T>(10, T(0.95)) == doctest::Approx(2.228138852).epsilon(1e-6));
   CHECK(student_t_factor<T>(30, T(0.99)) == doctest::Approx(2.749995654).epsilon(1e-6));
-  CHECK(message_of([] { student_t_factor<T>(0, T(0.95)); }) == "gelmech::analysis::student_t_factor: dof = 0 must be >= 1");
+  CHECK(message_of([] { student_t_factor<T>(0, T(0.95)); }) == "gelmech::numerics::student_t_factor: dof = 0 must be >= 1");
 }
 
 TEST_CASE_TEMPLATE("analysis::power_law: named wrappers recover exact laws", T, float, double) {
@@ -68,9 +68,9 @@ TEST_CASE("analysis::power_law: the 95 % intervals cover the truth 95 % of the t
 
 TEST_CASE("analysis::power_law: bad input is reported under the name of the function called") {
   const std::vector<double> x{0.1, 0.2, 0.3}, y{1, -1, 2};
-  CHECK(message_of([&] { power_law(x, y); }) == "gelmech::analysis::power_law: y[1] = -1 must be finite and > 0");
+  CHECK(message_of([&] { power_law(x, y); }) == "gelmech::numerics::power_law: y[1] = -1 must be finite and > 0");
   CHECK(message_of([&] { power_law(x, std::vector<double>{1, 2, 3}, "q", 1.0); }) ==
-        "gelmech::analysis::power_law: level = 1 must lie in (0, 1)");
+        "gelmech::numerics::power_law: level = 1 must lie in (0, 1)");
   CHECK(message_of([&] { yield_stress_law(x, y); }) ==
         "gelmech::analysis::yield_stress_law: yield_stress[1] = -1 must be finite and > 0");
   CHECK(message_of([&] { load_bearing_law(std::vector<double>{0.1, 0.2}, std::vector<double>{1, 2}); }) ==

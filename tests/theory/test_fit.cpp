@@ -83,13 +83,13 @@ TEST_CASE_TEMPLATE("theory::fit_power_law: exact power laws are recovered; covar
 
 TEST_CASE("theory::fit_power_law: invalid data names function, parameter and value") {
   CHECK(message_of([] { fit_power_law(std::vector<double>{1, 2}, std::vector<double>{1, 2}); }) ==
-        "gelmech::theory::fit_power_law: x.size() = 2 must be >= 3 (two parameters and a residual)");
+        "gelmech::numerics::fit_power_law: x.size() = 2 must be >= 3 (two parameters and a residual)");
   CHECK(message_of([] { fit_power_law(std::vector<double>{1, 2, 3}, std::vector<double>{1, -2, 3}); }) ==
-        "gelmech::theory::fit_power_law: y[1] = -2 must be finite and > 0");
+        "gelmech::numerics::fit_power_law: y[1] = -2 must be finite and > 0");
   CHECK(message_of([] { fit_power_law(std::vector<double>{2, 2, 2}, std::vector<double>{1, 2, 3}); }) ==
-        "gelmech::theory::fit_power_law: x[0] = 2 and all other x are equal: no exponent to fit");
+        "gelmech::numerics::fit_power_law: x[0] = 2 and all other x are equal: no exponent to fit");
   CHECK(message_of([] { fit_power_law(std::vector<double>{1, 2, 3}, std::vector<double>{1, 2}); }) ==
-        "gelmech::theory::fit_power_law: y.size() = 2 must equal x.size() = 3");
+        "gelmech::numerics::fit_power_law: y.size() = 2 must equal x.size() = 3");
 }
 
 namespace {

@@ -10,18 +10,12 @@
 #include <type_traits>
 
 #include "gelmech/core/error.hpp"
+#include "gelmech/numerics/real.hpp"
 
 namespace gelmech::theory::detail {
 
 /// The theory module is written for the three IEEE-like built-in types (see docs/theory.md, "Accuracy").
-template <class Real>
-inline constexpr bool is_supported_real_v =
-    std::is_same_v<Real, float> || std::is_same_v<Real, double> || std::is_same_v<Real, long double>;
-
-template <class Real>
-constexpr void check_real() {
-  static_assert(is_supported_real_v<Real>, "gelmech::theory is templated on float, double or long double");
-}
+using ::gelmech::numerics::check_real;
 
 template <class Real>
 constexpr Real half_pi() {
