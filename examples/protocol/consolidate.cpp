@@ -369,11 +369,7 @@ int main(int argc, char** argv) {
 
     // A short report on stdout.
     std::printf("results: %s (%.0f s)\n", results.string().c_str(), board.seconds());
-    std::printf("%-22s %8s %7s %10s %10s %10s %10s %8s\n", "run", "phi", "z", "E", "eps_y", "P_Y", "q", "alpha");
-    for (const auto& r : runs)
-      for (const auto& p : r.properties.phis)
-        std::printf("%-22s %8.4f %7.3f %10.4g %10.4g %10.4g %10.4g %8.4f\n", r.label.c_str(), p.phi, p.z_mean, p.E,
-                    p.offset_yield_strain, p.offset_yield_stress, p.q, p.alpha_particles);
+    protocol::print_phi_table(stdout, runs);
     for (const auto& r : runs) {
       const auto& f = r.properties.P_Y;
       if (f.ok)

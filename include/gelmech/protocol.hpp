@@ -6,6 +6,7 @@
 
 #include "gelmech/protocol/build.hpp"
 #include "gelmech/protocol/checkpoint.hpp"
+#include "gelmech/protocol/columns.hpp"
 #include "gelmech/protocol/consolidation.hpp"
 #include "gelmech/protocol/evaluate.hpp"
 #include "gelmech/protocol/experiment.hpp"

@@ -3,4 +3,4 @@
 if(NOT TARGET gelmech::protocol)
   return()
 endif()
-gelmech_add_test(protocol SOURCES test_protocol.cpp test_integrity.cpp test_accuracy.cpp LIBS gelmech::protocol LABELS protocol TIMEOUT 600)
+gelmech_add_test(protocol SOURCES test_protocol.cpp test_integrity.cpp test_accuracy.cpp test_columns.cpp LIBS gelmech::protocol LABELS protocol TIMEOUT 600)

@@ -5,10 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +22,7 @@
 #include "gelmech/io/owned_directory.hpp"
 #include "gelmech/io/vtk.hpp"
 #include "gelmech/protocol/accuracy.hpp"
+#include "gelmech/protocol/columns.hpp"
 #include "gelmech/protocol/evaluate.hpp"
 #include "gelmech/protocol/run_output.hpp"
 #include "gelmech/theory/yield_stress.hpp"
@@ -39,6 +44,20 @@ inline nlohmann::json to_json(const series_fit& f) {
   return {{"quantity", f.quantity}, {"ok", f.ok},         {"why", f.why},
           {"exponent", num(f.exponent)}, {"exponent_se", num(f.exponent_se)}, {"prefactor", num(f.prefactor)},
           {"prefactor_se", num(f.prefactor_se)}, {"r2", num(f.r2)}, {"points", f.points}};
+}
+/// A column's value as a CSV cell (flags and counts as numbers, as the tables have always had them).
+inline io::csv_table::cell to_cell(const column_value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* b = std::get_if<bool>(&v)) return double(*b);
+  if (const auto* n = std::get_if<std::uint64_t>(&v)) return double(*n);
+  return std::get<std::string>(v);
+}
+/// ... and as JSON (NaN as null).
+inline nlohmann::json to_json(const column_value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return num(*d);
+  if (const auto* b = std::get_if<bool>(&v)) return *b;
+  if (const auto* n = std::get_if<std::uint64_t>(&v)) return *n;
+  return std::get<std::string>(v);
 }
 inline double mean_of(const std::vector<double>& v) {
   double s = 0;
@@ -62,6 +81,25 @@ inline double spread_of(const std::vector<double>& v) {  // sample standard devi
   return n > 1 ? std::sqrt(s / double(n - 1)) : nan;
 }
 }  // namespace detail
+
+/// The console table of a study: one line per run and target phi with the columns that have a console format
+/// (phi_columns(): phi, z, E, eps_y, P_Y, q, alpha).
+inline void print_phi_table(std::FILE* out, const std::vector<study_run>& runs) {
+  const auto cols = console_columns();
+  std::fprintf(out, "%-22s", "run");
+  for (const auto* c : cols) std::fprintf(out, " %*s", c->console.width, c->console.label);
+  std::fprintf(out, "\n");
+  for (const auto& r : runs)
+    for (std::size_t k = 0; k < r.properties.phis.size(); ++k) {
+      std::fprintf(out, "%-22s", r.label.c_str());
+      for (const auto* c : cols) {
+        const column_value v = c->get(r.properties.phis[k], r.output.measurements[k]);
+        std::fprintf(out, " ");
+        std::fprintf(out, c->console.format, std::holds_alternative<double>(v) ? std::get<double>(v) : 0.0);
+      }
+      std::fprintf(out, "\n");
+    }
+}
 
 /// The files and folders write_study and the figure script put into a results folder.
 inline const std::vector<std::string>& results_folder_entries() {
@@ -116,12 +154,9 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
                         const nlohmann::json& extra_summary = {}) {
   namespace fs = std::filesystem;
   using io::csv_table;
-  csv_table props("properties",
-                  {"run", "F0", "seed", "rolling", "phi_target", "phi", "gap", "z_mean", "z_se", "z_free_mean", "q",
-                   "q_se", "q_status", "gelled", "E", "E_se", "strain_zero", "linear_points", "yield_strain_offset",
-                   "yield_stress_offset", "yield_strain_decompression", "yield_stress_decompression",
-                   "decompression_yielded", "alpha_contacts", "alpha_particles", "holds", "holds_unconverged",
-                   "max_wall_mismatch", "relax_steps", "relaxed"});
+  std::vector<std::string> props_header{"run", "F0", "seed", "rolling"};
+  for (const auto& c : phi_columns()) props_header.push_back(c.name);
+  csv_table props("properties", props_header);
   csv_table ss("stress_strain", {"run", "F0", "seed", "phi_target", "phi", "branch", "strain", "sigma", "sigma_top",
                                  "sigma_bottom", "hold_steps", "converged"});
   csv_table zd("contact_numbers", {"run", "F0", "seed", "phi_target", "phi", "z", "fraction"});
@@ -156,12 +191,14 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
     for (std::size_t k = 0; k < r.properties.phis.size(); ++k) {
       const auto& p = r.properties.phis[k];
       const auto& m = o.measurements[k];
-      props.add_row({r.label, F0, seed, std::string(to_string(sc.rolling)), p.phi_target, p.phi, p.gap, p.z_mean,
-                     p.z_se, p.z_free_mean, p.q, p.q_se, p.q_status, double(p.gelled), p.E, p.E_se, p.strain_zero,
-                     double(p.linear_points), p.offset_yield_strain, p.offset_yield_stress,
-                     p.decompression_yield_strain, p.decompression_yield_stress, double(p.decompression_yielded),
-                     p.alpha_contacts, p.alpha_particles, double(p.holds), double(p.holds_unconverged),
-                     p.max_wall_mismatch, double(m.relax_steps), double(m.relaxed)});
+      std::vector<csv_table::cell> row{r.label, F0, seed, std::string(to_string(sc.rolling))};
+      nlohmann::json pj;
+      for (const auto& c : phi_columns()) {
+        const column_value v = c.get(p, m);
+        row.push_back(detail::to_cell(v));
+        if (c.in_summary) pj[c.name] = detail::to_json(v);
+      }
+      props.add_row(std::move(row));
       for (const auto& q : m.loading)
         ss.add_row({r.label, F0, seed, p.phi_target, p.phi, std::string("loading"), q.strain, q.sigma(), q.sigma_top,
                     q.sigma_bottom, double(q.hold_steps), double(q.converged)});
@@ -176,20 +213,6 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
                      double(c.steps()), c.seconds()});
       for (std::size_t z = 0; z < p.z_fraction.size(); ++z)
         zd.add_row({r.label, F0, seed, p.phi_target, p.phi, double(z), p.z_fraction[z]});
-      nlohmann::json pj;
-      pj["phi_target"] = p.phi_target;
-      pj["phi"] = p.phi;
-      pj["z_mean"] = detail::num(p.z_mean);
-      pj["q"] = detail::num(p.q);
-      pj["gelled"] = p.gelled;
-      pj["E"] = detail::num(p.E);
-      pj["E_se"] = detail::num(p.E_se);
-      pj["yield_strain_offset"] = detail::num(p.offset_yield_strain);
-      pj["yield_stress_offset"] = detail::num(p.offset_yield_stress);
-      pj["yield_strain_decompression"] = detail::num(p.decompression_yield_strain);
-      pj["alpha_particles"] = detail::num(p.alpha_particles);
-      pj["alpha_contacts"] = detail::num(p.alpha_contacts);
-      pj["holds_unconverged"] = p.holds_unconverged;
       phis.push_back(pj);
     }
     js["phis"] = phis;
