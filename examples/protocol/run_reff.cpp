@@ -1,13 +1,10 @@
-// One translation unit per rolling model, so the program's six (law, thermostat) instantiations compile in parallel.
+// One translation unit per law a scene compiles, so the program's six (law, thermostat) instantiations compile in
+// parallel.
 #include "runners.hpp"
 
 namespace gelmech_consolidate {
-gelmech::protocol::run_output run_reff(const gelmech::protocol::scene& sc, const std::filesystem::path& work,
-                                     bool resume, const gelmech::protocol::progress_callback& progress,
-                                     std::size_t max_targets) {
-  using namespace gelmech;
-  using law = protocol::consolidation_law<contact::seed_reff_rolling_convention>;
-  return sc.brownian ? protocol::run_scene<law, dem::langevin<double>>(sc, work, resume, progress, max_targets)
-                     : protocol::run_scene<law, dem::drag<double>>(sc, work, resume, progress, max_targets);
+gp::run_output run_with(gp::law_tag<reff_law>, const gp::scene& sc, const std::filesystem::path& work, bool resume,
+                        const gp::progress_callback& progress, std::size_t max_targets) {
+  return run_law<reff_law>(sc, work, resume, progress, max_targets);
 }
 }  // namespace gelmech_consolidate

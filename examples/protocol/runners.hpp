@@ -1,4 +1,5 @@
-// The program's runners, one per rolling model (run_seed.cpp, run_reff.cpp, run_none.cpp), and their dispatch.
+// The program's runners, one per law a scene compiles (run_seed.cpp, run_reff.cpp, run_none.cpp, so the heavy
+// instantiations compile in parallel), chosen through the library's protocol::visit_scene_law.
 #pragma once
 
 #include <filesystem>
@@ -6,37 +7,39 @@
 #include <gelmech/protocol/experiment.hpp>
 
 namespace gelmech_consolidate {
-gelmech::protocol::run_output run_seed(const gelmech::protocol::scene&, const std::filesystem::path&, bool,
-                                       const gelmech::protocol::progress_callback&, std::size_t);
-gelmech::protocol::run_output run_reff(const gelmech::protocol::scene&, const std::filesystem::path&, bool,
-                                       const gelmech::protocol::progress_callback&, std::size_t);
-gelmech::protocol::run_output run_none(const gelmech::protocol::scene&, const std::filesystem::path&, bool,
-                                       const gelmech::protocol::progress_callback&, std::size_t);
+namespace gp = gelmech::protocol;
+using seed_law = gp::consolidation_law<gelmech::contact::seed_convention>;
+using reff_law = gp::consolidation_law<gelmech::contact::seed_reff_rolling_convention>;
+using none_law = gp::consolidation_law_no_rolling;
 
-inline gelmech::protocol::run_output run(const gelmech::protocol::scene& sc, const std::filesystem::path& work,
-                                         bool resume, const gelmech::protocol::progress_callback& progress,
-                                         std::size_t max_targets) {
-  switch (sc.rolling) {
-    case gelmech::protocol::rolling_model::seed: return run_seed(sc, work, resume, progress, max_targets);
-    case gelmech::protocol::rolling_model::reff: return run_reff(sc, work, resume, progress, max_targets);
-    case gelmech::protocol::rolling_model::none: return run_none(sc, work, resume, progress, max_targets);
-  }
-  return run_seed(sc, work, resume, progress, max_targets);
+/// run_scene for one law with the scene's thermostat; defined in run_<law>.cpp.
+gp::run_output run_with(gp::law_tag<seed_law>, const gp::scene&, const std::filesystem::path&, bool,
+                        const gp::progress_callback&, std::size_t);
+gp::run_output run_with(gp::law_tag<reff_law>, const gp::scene&, const std::filesystem::path&, bool,
+                        const gp::progress_callback&, std::size_t);
+gp::run_output run_with(gp::law_tag<none_law>, const gp::scene&, const std::filesystem::path&, bool,
+                        const gp::progress_callback&, std::size_t);
+
+/// The body of each run_with: the scene's thermostat (Langevin when Brownian, else drag).
+template <class Law>
+gp::run_output run_law(const gp::scene& sc, const std::filesystem::path& work, bool resume,
+                       const gp::progress_callback& progress, std::size_t max_targets) {
+  using namespace gelmech;
+  return sc.brownian ? gp::run_scene<Law, dem::langevin<double>>(sc, work, resume, progress, max_targets)
+                     : gp::run_scene<Law, dem::drag<double>>(sc, work, resume, progress, max_targets);
+}
+
+inline gp::run_output run(const gp::scene& sc, const std::filesystem::path& work, bool resume,
+                          const gp::progress_callback& progress, std::size_t max_targets) {
+  return gp::visit_scene_law(sc.rolling,
+                             [&](auto law) { return run_with(law, sc, work, resume, progress, max_targets); });
 }
 
 /// The protocol's estimate of a run's steps from its scene (for the ETA of runs not started yet).
-inline double estimated_steps(const gelmech::protocol::scene& sc) {
-  using namespace gelmech;
-  using drag = dem::drag<double>;
-  switch (sc.rolling) {
-    case protocol::rolling_model::seed:
-      return protocol::consolidation<protocol::consolidation_law<contact::seed_convention>, drag>::estimated_steps(sc);
-    case protocol::rolling_model::reff:
-      return protocol::consolidation<protocol::consolidation_law<contact::seed_reff_rolling_convention>,
-                                     drag>::estimated_steps(sc);
-    case protocol::rolling_model::none:
-      return protocol::consolidation<protocol::consolidation_law_no_rolling, drag>::estimated_steps(sc);
-  }
-  return 0;
+inline double estimated_steps(const gp::scene& sc) {
+  return gp::visit_scene_law(sc.rolling, [&](auto law) {
+    using L = typename decltype(law)::type;
+    return gp::consolidation<L, gelmech::dem::drag<double>>::estimated_steps(sc);
+  });
 }
 }  // namespace gelmech_consolidate

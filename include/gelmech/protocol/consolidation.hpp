@@ -49,6 +49,25 @@ using consolidation_law_no_rolling =
                  contact::damping::viscous<double>,
                  contact::tangential::cundall_strack<double, contact::seed_convention>>;
 
+/// A law as a value, for visit_scene_law's visitors.
+template <class Law>
+struct law_tag {
+  using type = Law;
+};
+
+/// The one place a scene's rolling model becomes a law type: calls f(law_tag<Law>{}) with the law the scene
+/// compiles (seed, reff or no rolling resistance) and returns what f returns. The library's run_scene and the
+/// program's separately compiled runners both dispatch through it.
+template <class F>
+decltype(auto) visit_scene_law(rolling_model rolling, F&& f) {
+  switch (rolling) {
+    case rolling_model::seed: return f(law_tag<consolidation_law<contact::seed_convention>>{});
+    case rolling_model::reff: return f(law_tag<consolidation_law<contact::seed_reff_rolling_convention>>{});
+    case rolling_model::none: return f(law_tag<consolidation_law_no_rolling>{});
+  }
+  throw_invalid_argument("gelmech::protocol::visit_scene_law", "rolling", static_cast<int>(rolling), "is unknown");
+}
+
 template <class Law>
 typename Law::params law_params(const scene& sc) {
   typename Law::params p;

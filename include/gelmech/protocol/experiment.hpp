@@ -114,23 +114,11 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
 /// The scene's own law and thermostat: rolling none / seed / reff, Brownian (Langevin) or not (drag only).
 inline run_output run_scene(const scene& sc, const std::filesystem::path& work, bool resume,
                             const progress_callback& progress = {}, std::size_t max_targets = SIZE_MAX) {
-  using seed_rr = consolidation_law<contact::seed_convention>;
-  using reff_rr = consolidation_law<contact::seed_reff_rolling_convention>;
-  using no_rr = consolidation_law_no_rolling;
-  using lv = dem::langevin<double>;
-  using dg = dem::drag<double>;
-  switch (sc.rolling) {
-    case rolling_model::seed:
-      return sc.brownian ? run_scene<seed_rr, lv>(sc, work, resume, progress, max_targets)
-                         : run_scene<seed_rr, dg>(sc, work, resume, progress, max_targets);
-    case rolling_model::reff:
-      return sc.brownian ? run_scene<reff_rr, lv>(sc, work, resume, progress, max_targets)
-                         : run_scene<reff_rr, dg>(sc, work, resume, progress, max_targets);
-    case rolling_model::none:
-      return sc.brownian ? run_scene<no_rr, lv>(sc, work, resume, progress, max_targets)
-                         : run_scene<no_rr, dg>(sc, work, resume, progress, max_targets);
-  }
-  throw_invalid_argument("gelmech::protocol::run_scene", "rolling", static_cast<int>(sc.rolling), "is unknown");
+  return visit_scene_law(sc.rolling, [&](auto law) {
+    using L = typename decltype(law)::type;
+    return sc.brownian ? run_scene<L, dem::langevin<double>>(sc, work, resume, progress, max_targets)
+                       : run_scene<L, dem::drag<double>>(sc, work, resume, progress, max_targets);
+  });
 }
 
 }  // namespace gelmech::protocol
