@@ -13,6 +13,15 @@
 
 namespace gelmech::dem {
 
+/// Reorders per-particle values in place: row i (width values) of the first perm.size() rows becomes the old row
+/// perm[i]; rows after them are unchanged. perm must be a permutation of 0 .. perm.size() - 1.
+template <class Vector>
+void permute_rows(Vector& a, const std::vector<std::size_t>& perm, std::size_t width) {
+  const Vector old(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(perm.size() * width));
+  for (std::size_t i = 0; i < perm.size(); ++i)
+    for (std::size_t k = 0; k < width; ++k) a[width * i + k] = old[width * perm[i] + k];
+}
+
 /// How a particle moves.
 enum class motion : std::uint8_t {
   free = 0,        ///< velocity Verlet with rotation
@@ -63,14 +72,31 @@ struct particles {
     return id.size() - 1;
   }
 
+  /// Calls visit(array, width) for every per-particle array (width values per particle): the one list of them,
+  /// so reserving, reordering and a new array stay in step.
+  template <class Visit>
+  void for_each_array(Visit&& visit) {
+    visit(id, 1);
+    visit(x, 3);
+    visit(v, 3);
+    visit(omega, 3);
+    visit(f, 3);
+    visit(torque, 3);
+    visit(image, 3);
+    visit(radius, 1);
+    visit(mass, 1);
+    visit(mode, 1);
+    visit(group, 1);
+  }
+
   void reserve(std::size_t n) {
-    id.reserve(n);
-    for (auto* a : {&x, &v, &omega, &f, &torque}) a->reserve(3 * n);
-    image.reserve(3 * n);
-    radius.reserve(n);
-    mass.reserve(n);
-    mode.reserve(n);
-    group.reserve(n);
+    for_each_array([&](auto& a, std::size_t width) { a.reserve(width * n); });
+  }
+
+  /// Reorders the first perm.size() particles, every array alike: the new particle i is the old perm[i]
+  /// (permute_rows); the particles after them keep their places.
+  void permute(const std::vector<std::size_t>& perm) {
+    for_each_array([&](auto& a, std::size_t width) { permute_rows(a, perm, width); });
   }
 
   /// Unwrapped position component k of particle i.

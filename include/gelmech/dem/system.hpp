@@ -497,34 +497,15 @@ class system {
     std::vector<std::size_t> perm(n);
     for (std::size_t i = 0; i < n; ++i) perm[i] = i;
     std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return cells[a] < cells[b]; });
-    auto apply1 = [&](auto& a) {
-      auto tmp = a;
-      for (std::size_t i = 0; i < n; ++i) a[i] = tmp[perm[i]];
-    };
-    auto apply3 = [&](auto& a) {
-      auto tmp = a;
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k) a[3 * i + k] = tmp[3 * perm[i] + k];
-    };
-    apply1(p_.id);
-    apply3(p_.x);
-    apply3(p_.v);
-    apply3(p_.omega);
-    apply3(p_.f);
-    apply3(p_.torque);
-    apply3(p_.image);
-    apply1(p_.radius);
-    apply1(p_.mass);
-    apply1(p_.mode);
-    apply1(p_.group);
-    apply1(dtfm_);
-    apply1(dtirot_);
-    apply3(x0_);
-    apply1(step0_);
+    p_.permute(perm);  // the particles' own arrays, then the system's per-particle caches
+    permute_rows(dtfm_, perm, 1);
+    permute_rows(dtirot_, perm, 1);
+    permute_rows(x0_, perm, 3);
+    permute_rows(step0_, perm, 1);
     if constexpr (Thermostat::present) {
-      apply1(inertia_);
-      apply1(sqrt_mass_);
-      apply1(sqrt_inertia_);
+      permute_rows(inertia_, perm, 1);
+      permute_rows(sqrt_mass_, perm, 1);
+      permute_rows(sqrt_inertia_, perm, 1);
     }
     for (std::size_t i = 0; i < n; ++i) index_[p_.id[i]] = i;
   }

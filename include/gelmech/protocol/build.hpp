@@ -79,22 +79,7 @@ inline void order_by_cells(initial_configuration& c) {
   std::vector<std::size_t> perm(nfree);
   for (std::size_t i = 0; i < nfree; ++i) perm[i] = i;
   std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-  auto apply = [&](auto& a, std::size_t width) {
-    const auto old = a;
-    for (std::size_t i = 0; i < nfree; ++i)
-      for (std::size_t k = 0; k < width; ++k) a[width * i + k] = old[width * perm[i] + k];
-  };
-  apply(p.id, 1);
-  apply(p.x, 3);
-  apply(p.v, 3);
-  apply(p.omega, 3);
-  apply(p.f, 3);
-  apply(p.torque, 3);
-  apply(p.image, 3);
-  apply(p.radius, 1);
-  apply(p.mass, 1);
-  apply(p.mode, 1);
-  apply(p.group, 1);
+  p.permute(perm);
 }
 
 /// Random sequential placement (uniform, rejection of overlaps, a cell grid of side >= D for the overlap test).
