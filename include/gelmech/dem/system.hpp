@@ -76,6 +76,12 @@ struct no_extra_forces {
   void operator()(System&) const noexcept {}
 };
 
+/// Tag of system's constructor from mixed coefficients (system(premixed, particles, box, coeffs, settings)).
+struct premixed_t {
+  explicit premixed_t() = default;
+};
+inline constexpr premixed_t premixed{};
+
 template <class Law, class Thermostat = no_thermostat>
 class system {
  public:
@@ -109,7 +115,13 @@ class system {
 
   system(particles<Real> ps, const box<Real>& b, const typename Law::params& law_params, const settings<Real>& s,
          Thermostat thermostat = Thermostat{})
-      : p_(std::move(ps)), box_(b), set_(s), coeffs_(Law::mix(law_params)), thermo_(std::move(thermostat)) {
+      : system(premixed, std::move(ps), b, Law::mix(law_params), s, std::move(thermostat)) {}
+
+  /// The same from coefficients the caller mixed already (Law::mix(params), which validated them): a driver that
+  /// needs them before the system (e.g. for its time step) mixes once. `dem::premixed` selects this constructor.
+  system(premixed_t, particles<Real> ps, const box<Real>& b, const typename Law::coeffs& law_coeffs,
+         const settings<Real>& s, Thermostat thermostat = Thermostat{})
+      : p_(std::move(ps)), box_(b), set_(s), coeffs_(law_coeffs), thermo_(std::move(thermostat)) {
     constexpr const char* where = "gelmech::dem::system";
     box_.validate(where);
     require_positive(where, "dt", set_.dt);

@@ -233,9 +233,9 @@ class consolidation {
 
   /// The run's time step: dt_fraction x the law's critical step for the scene's spheres (D = m = 1), the same limit
   /// the system checks.
-  static double time_step(const scene& sc) {
-    const auto lim = contact::critical_time_step<Law>(Law::mix(law_params<Law>(sc)), {{0.5, 1.0}});
-    return sc.dt_fraction * lim.dt_critical;
+  static double time_step(const scene& sc) { return time_step(sc, Law::mix(law_params<Law>(sc))); }
+  static double time_step(const scene& sc, const typename Law::coeffs& c) {
+    return sc.dt_fraction * contact::critical_time_step<Law>(c, {{0.5, 1.0}}).dt_critical;
   }
   /// The protocol's estimate of a whole run's steps from the scene alone (every compression exactly, every test
   /// as prior_test_steps), for the progress of runs not started yet; a running one reports better
@@ -326,6 +326,7 @@ class consolidation {
   scene sc_;
   progress_callback progress_;
   double side_ = 0, dt_ = 0;
+  typename Law::coeffs coeffs_{};
   dem::box<double> box_;
   std::unique_ptr<system_type> sys_;
   std::vector<std::size_t> bottom_, top_;
@@ -405,7 +406,8 @@ class consolidation {
     sc_.validate();
     side_ = sc_.box_side();
     box_ = scene_box(sc_);
-    dt_ = time_step(sc_);
+    coeffs_ = Law::mix(law_params<Law>(sc_));  // the one mix of this run: the time step and every system use it
+    dt_ = time_step(sc_, coeffs_);
     check_run_length(sc_, dt_);
   }
 
@@ -432,7 +434,7 @@ class consolidation {
     st.dt = dt_;
     st.skin = sc_.skin;
     st.threads = sc_.threads;
-    return std::make_unique<system_type>(std::move(p), box_, law_params<Law>(sc_), st, make_thermostat());
+    return std::make_unique<system_type>(dem::premixed, std::move(p), box_, coeffs_, st, make_thermostat());
   }
 
   void find_walls() {
