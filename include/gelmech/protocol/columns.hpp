@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -16,6 +17,14 @@ namespace gelmech::protocol {
 
 /// A column's value: a real number (NaN where not measured), a yes/no, a count or a word.
 using column_value = std::variant<double, bool, std::uint64_t, std::string>;
+
+/// A column's value as a number: flags as 1/0, counts as themselves, a word as NaN (the CSV and console form).
+inline double as_real(const column_value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* b = std::get_if<bool>(&v)) return double(*b);
+  if (const auto* n = std::get_if<std::uint64_t>(&v)) return double(*n);
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 /// How a column shows in the console table after a study (no label: not shown).
 struct console_format {

@@ -47,10 +47,8 @@ inline nlohmann::json to_json(const series_fit& f) {
 }
 /// A column's value as a CSV cell (flags and counts as numbers, as the tables have always had them).
 inline io::csv_table::cell to_cell(const column_value& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* b = std::get_if<bool>(&v)) return double(*b);
-  if (const auto* n = std::get_if<std::uint64_t>(&v)) return double(*n);
-  return std::get<std::string>(v);
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  return as_real(v);
 }
 /// ... and as JSON (NaN as null).
 inline nlohmann::json to_json(const column_value& v) {
@@ -93,9 +91,8 @@ inline void print_phi_table(std::FILE* out, const std::vector<study_run>& runs) 
     for (std::size_t k = 0; k < r.properties.phis.size(); ++k) {
       std::fprintf(out, "%-22s", r.label.c_str());
       for (const auto* c : cols) {
-        const column_value v = c->get(r.properties.phis[k], r.output.measurements[k]);
         std::fprintf(out, " ");
-        std::fprintf(out, c->console.format, std::holds_alternative<double>(v) ? std::get<double>(v) : 0.0);
+        std::fprintf(out, c->console.format, as_real(c->get(r.properties.phis[k], r.output.measurements[k])));
       }
       std::fprintf(out, "\n");
     }
