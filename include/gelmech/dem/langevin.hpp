@@ -6,19 +6,23 @@
 // The seed sets kT by V/V0 = 0.6 with V = sqrt(kT/m), i.e. kT = (0.6 V0)^2 m.
 #pragma once
 
-#include <cmath>
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include <boost/math/constants/constants.hpp>
 
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/detail/philox_noise.hpp"
+#include "gelmech/dem/force_terms.hpp"
 #include "gelmech/dem/particles.hpp"
 
 namespace gelmech::dem {
 
-/// No thermostat: an empty type; the system compiles no thermostat code.
+
+/// No thermostat: an empty type; the system compiles no thermostat code (a force term with present = false).
 struct no_thermostat {
   static constexpr bool present = false;
 };
@@ -27,10 +31,12 @@ enum class noise_kind { uniform, gaussian };
 
 /// Viscous drag on the free particles, F -= (m/tau) v and T -= (I/tau) omega: the Langevin thermostat without its
 /// noise (a quiescent solvent). Used where a run needs dissipation but no Brownian motion, e.g. to reach static
-/// equilibrium in a mechanical test; compiles no random-number code.
+/// equilibrium in a mechanical test; compiles no random-number code. A force term (dem/force_terms.hpp).
 template <class Real>
 struct drag {
   static constexpr bool present = true;
+  static constexpr bool is_thermostat = true;
+  static constexpr bool uses_sphere_factors = true;  // reads term_view's inertia and square roots
   struct params {
     Real damp;               ///< damping time tau [t]
     bool rotational = true;  ///< damp the angular velocities too
@@ -49,6 +55,14 @@ struct drag {
       for (int k = 0; k < 3; ++k) t[k] -= inertia * inv_damp_ * w[k];
   }
 
+  // the force-term interface: the drag acts in steps only (not in the setup evaluation)
+  template <bool Update>
+  void add(const term_view<Real>& q, std::size_t i, Real* f, Real* t) const noexcept {
+    if constexpr (Update)
+      apply(static_cast<std::uint64_t>(q.id[i]), q.mass[i], q.inertia[i], q.sqrt_mass[i], q.sqrt_inertia[i],
+            q.v + 3 * i, q.omega + 3 * i, f, t);
+  }
+
  private:
   params p_;
   Real inv_damp_ = 0;
@@ -56,9 +70,13 @@ struct drag {
 
 
 
+/// The Langevin thermostat; a force term (dem/force_terms.hpp) that acts in steps only (no noise is drawn in the
+/// setup evaluation, as in the engines).
 template <class Real>
 struct langevin {
   static constexpr bool present = true;
+  static constexpr bool is_thermostat = true;
+  static constexpr bool uses_sphere_factors = true;  // reads term_view's inertia and square roots
   struct params {
     Real kT;                      ///< temperature [k_n D^2]
     Real damp;                    ///< damping time tau [t] (LAMMPS' Tdamp)
@@ -130,6 +148,14 @@ struct langevin {
     const Real m = ps.mass[i], inertia = Real(0.4) * m * ps.radius[i] * ps.radius[i];
     apply(static_cast<std::uint64_t>(ps.id[i]), m, inertia, std::sqrt(m), std::sqrt(inertia), &ps.v[3 * i],
           &ps.omega[3 * i], &ps.f[3 * i], &ps.torque[3 * i]);
+  }
+
+  // the force-term interface
+  template <bool Update>
+  void add(const term_view<Real>& q, std::size_t i, Real* f, Real* t) const noexcept {
+    if constexpr (Update)
+      apply(static_cast<std::uint64_t>(q.id[i]), q.mass[i], q.inertia[i], q.sqrt_mass[i], q.sqrt_inertia[i],
+            q.v + 3 * i, q.omega + 3 * i, f, t);
   }
 
  private:

@@ -1,7 +1,7 @@
 // The DEM kernel: velocity Verlet with rotation (LAMMPS/LIGGGHTS `nve/sphere`, I = 0.4 m R^2) for spheres that
 // interact through a compile-time contact law, with a Verlet neighbour list, contact history carried across
-// rebuilds, periodic x-y, particle walls (frozen or prescribed-velocity particles), gravity, an optional
-// thermostat and OpenMP. Every loop is over rows or particles that are independent, and each particle's force is
+// rebuilds, periodic x-y, particle walls (frozen or prescribed-velocity particles), compile-time force terms
+// (gravity, a thermostat, user fields: dem/force_terms.hpp) and OpenMP. Every loop is over rows or particles that are independent, and each particle's force is
 // summed in a fixed order (its own row, then its transposed row), so results are bitwise the same at any thread
 // count. No allocation per step (only at neighbour rebuilds).
 #pragma once
@@ -25,6 +25,7 @@
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/box.hpp"
 #include "gelmech/dem/detail/omp.hpp"
+#include "gelmech/dem/force_terms.hpp"
 #include "gelmech/dem/langevin.hpp"
 #include "gelmech/dem/neighbor_list.hpp"
 #include "gelmech/dem/particles.hpp"
@@ -58,7 +59,7 @@ template <class Real>
 struct settings {
   Real dt = 0;                       ///< time step [t]; must not exceed max_dt_fraction x the critical step
   Real skin = Real(0.1);             ///< neighbour skin [D]; lists are rebuilt when a particle moved > skin/2
-  std::array<Real, 3> gravity{};     ///< acceleration on free particles [D/t^2]
+  std::array<Real, 3> gravity{};     ///< acceleration on free particles [D/t^2] (the system's first force term)
   int sort_every = 0;                ///< spatially sort the particle arrays every this many rebuilds (0: never).
                                      ///< Sorting reorders state(): look particles up with index_of(id).
   Real max_dt_fraction = Real(0.5);  ///< allowed dt / critical dt (z contacts raise the top frequency ~sqrt(z/2))
@@ -70,7 +71,7 @@ struct settings {
                               ///< (bitwise the same results; see system::lanes_in_use())
 };
 
-/// Extra-force hook that does nothing (the default of step()).
+/// Post-force hook that does nothing (the default of step()).
 struct no_extra_forces {
   template <class System>
   void operator()(System&) const noexcept {}
@@ -82,13 +83,19 @@ struct premixed_t {
 };
 inline constexpr premixed_t premixed{};
 
-template <class Law, class Thermostat = no_thermostat>
+/// Law: a contact::law<...>. Terms: the force terms (dem/force_terms.hpp) besides settings::gravity, one term
+/// (e.g. a thermostat, langevin or drag) or dem::terms<A, B, ...>; no_thermostat for none.
+template <class Law, class Terms = no_thermostat>
 class system {
  public:
   using law_type = Law;
   using real = typename Law::real;
   using Real = real;
   using vec3 = contact::vec3<Real>;
+  /// The force terms in the order they are added: gravity<Real> (from settings::gravity), then Terms'.
+  using term_tuple = detail::term_tuple<Real, Terms>;
+  static_assert(detail::term_checks<term_tuple>::template check<Real>());
+  static constexpr bool sphere_factors = detail::any_uses_sphere_factors<term_tuple>::value;
   static constexpr std::size_t history_size = Law::history_size;
   /// LAMMPS mode: pairs through the periodic boundary evaluated from both sides (see lammps_convention).
   static constexpr bool two_sided = Law::convention::two_sided_periodic_pairs && (Law::history_size > 0);
@@ -114,14 +121,18 @@ class system {
 #endif
 
   system(particles<Real> ps, const box<Real>& b, const typename Law::params& law_params, const settings<Real>& s,
-         Thermostat thermostat = Thermostat{})
-      : system(premixed, std::move(ps), b, Law::mix(law_params), s, std::move(thermostat)) {}
+         Terms terms = Terms{})
+      : system(premixed, std::move(ps), b, Law::mix(law_params), s, std::move(terms)) {}
 
   /// The same from coefficients the caller mixed already (Law::mix(params), which validated them): a driver that
   /// needs them before the system (e.g. for its time step) mixes once. `dem::premixed` selects this constructor.
   system(premixed_t, particles<Real> ps, const box<Real>& b, const typename Law::coeffs& law_coeffs,
-         const settings<Real>& s, Thermostat thermostat = Thermostat{})
-      : p_(std::move(ps)), box_(b), set_(s), coeffs_(law_coeffs), thermo_(std::move(thermostat)) {
+         const settings<Real>& s, Terms terms = Terms{})
+      : p_(std::move(ps)),
+        box_(b),
+        set_(s),
+        coeffs_(law_coeffs),
+        terms_(detail::make_term_tuple<Real>(s.gravity, std::move(terms))) {
     constexpr const char* where = "gelmech::dem::system";
     box_.validate(where);
     require_positive(where, "dt", set_.dt);
@@ -148,15 +159,16 @@ class system {
   // ---- running --------------------------------------------------------------------------------------------
 
   /// The forces of the current state without advancing any history (the engines' step-0 setup; the
-  /// constructor calls it). Call it again with the run's `extra` forces before the first step if they matter
-  /// for the first half kick.
+  /// constructor calls it). Call it again with the run's post-force hook before the first step if the hook
+  /// changes forces that matter for the first half kick.
   template <class Extra = no_extra_forces>
   void setup(Extra&& extra = Extra{}) {
     compute_forces<false, false>(extra);
   }
 
-  /// One velocity-Verlet step. `extra(system&)` may add external forces after the contact forces (before the
-  /// thermostat and the second half kick), e.g. an applied load.
+  /// One velocity-Verlet step. `extra(system&)`, a post-force hook, runs after the forces (contacts, then the
+  /// force terms) and before the second half kick: for what a force term cannot be, e.g. a wall that moves with
+  /// the force on it, or FIRE's velocity mixing (it costs a separate pass for the kick).
   template <class Extra = no_extra_forces>
   void step(Extra&& extra = Extra{}) {
     ++step_;
@@ -183,7 +195,21 @@ class system {
   const box<Real>& domain() const noexcept { return box_; }
   const settings<Real>& config() const noexcept { return set_; }
   const typename Law::coeffs& coeffs() const noexcept { return coeffs_; }
-  Thermostat& thermostat() noexcept { return thermo_; }
+  /// The first force term that is a thermostat (is_thermostat: langevin, drag).
+  auto& thermostat() noexcept {
+    constexpr std::size_t k = detail::first_thermostat<term_tuple>();
+    static_assert(k < std::tuple_size_v<term_tuple>, "this system has no thermostat among its force terms");
+    return std::get<k>(terms_);
+  }
+  /// The force term of type T (unique in the list), e.g. to change a field between runs.
+  template <class T>
+  T& term() noexcept {
+    return std::get<T>(terms_);
+  }
+  template <class T>
+  const T& term() const noexcept {
+    return std::get<T>(terms_);
+  }
   std::uint64_t step_count() const noexcept { return step_; }
   Real time() const noexcept { return Real(step_) * set_.dt; }
   const neighbor_list<Real>& neighbors() const noexcept { return nl_; }
@@ -282,11 +308,13 @@ class system {
 
   struct energy_report {
     Real kinetic = 0, rotational = 0, normal = 0, tangential = 0, rolling = 0, cohesion = 0, gravity = 0;
+    Real terms = 0;  ///< potential energy of the force terms other than settings::gravity (those that have one)
     Real elastic() const noexcept { return normal + tangential + rolling; }
-    Real total() const noexcept { return kinetic + rotational + elastic() + cohesion + gravity; }
+    Real total() const noexcept { return kinetic + rotational + elastic() + cohesion + gravity + terms; }
   };
 
-  /// Kinetic (free particles), elastic (per spring), cohesive and gravitational (relative to z = 0) energies.
+  /// Kinetic (free particles), elastic (per spring), cohesive, gravitational (relative to z = 0) and the other
+  /// force terms' potential energies.
   energy_report energies() const {
     energy_report r;
     for (std::size_t i = 0; i < p_.size(); ++i) {
@@ -297,11 +325,19 @@ class system {
       for (int k = 0; k < 3; ++k) {
         v2 += p_.v[3 * i + k] * p_.v[3 * i + k];
         w2 += p_.omega[3 * i + k] * p_.omega[3 * i + k];
-        r.gravity -= m * set_.gravity[k] * p_.unwrapped(i, k, box_);
       }
       r.kinetic += Real(0.5) * m * v2;
       r.rotational += Real(0.5) * inertia * w2;
     }
+    r.gravity = std::get<0>(terms_).energy(p_, box_);
+    std::apply(
+        [&](const auto&, const auto&... t) {
+          [[maybe_unused]] auto add = [&](const auto& term) {
+            if constexpr (detail::has_energy<std::decay_t<decltype(term)>, Real>::value) r.terms += term.energy(p_, box_);
+          };
+          (add(t), ...);
+        },
+        terms_);
     for_each_contact([&](std::size_t, std::size_t, const auto& s, const auto&, const Real* h) {
       const auto e = Law::energy(coeffs_, s, h);
       r.normal += e.normal;
@@ -379,7 +415,7 @@ class system {
   box<Real> box_;
   settings<Real> set_;
   typename Law::coeffs coeffs_;
-  Thermostat thermo_;
+  term_tuple terms_;
   neighbor_list<Real> nl_;
   std::vector<Real> history_;       // entries x history_size
   std::vector<std::uint8_t> active_;  // entry in contact at the last force evaluation
@@ -392,7 +428,7 @@ class system {
   std::vector<std::uint8_t> old_active_;
   std::vector<std::int64_t> old_ids_;  // ids in the order of old_nl_
   std::vector<Real> dtfm_, dtirot_;  // per-particle half-kick factors, see precompute_integration_factors()
-  std::vector<Real> inertia_, sqrt_mass_, sqrt_inertia_;  // thermostat factors (only with a thermostat)
+  std::vector<Real> inertia_, sqrt_mass_, sqrt_inertia_;  // for terms that use them (the thermostats)
   std::vector<Real> x0_;             // prescribed particles: position at step0_ (x = x0 + v (step - step0) dt)
   std::vector<std::uint64_t> step0_;
   std::vector<Real> history_j_;      // two-sided periodic pairs: the partner side's history (LAMMPS mode)
@@ -460,7 +496,7 @@ class system {
       dtfm_[i] = dtf / p_.mass[i];
       dtirot_[i] = dtfrot / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
     }
-    if constexpr (Thermostat::present) {
+    if constexpr (sphere_factors) {
       inertia_.resize(n);
       sqrt_mass_.resize(n);
       sqrt_inertia_.resize(n);
@@ -470,6 +506,9 @@ class system {
         sqrt_inertia_[i] = std::sqrt(inertia_[i]);
       }
     }
+    for_each_term([&](auto& t) {
+      if constexpr (detail::has_bind<std::decay_t<decltype(t)>, Real>::value) t.bind(p_);
+    });
     for (int c = 0; c < 27; ++c) {
       const int s[3] = {c % 3 - 1, (c / 3) % 3 - 1, c / 9 - 1};
       for (int d = 0; d < 3; ++d) shift_table_[c][d] = Real(s[d]) * box_.length(d);
@@ -514,11 +553,14 @@ class system {
     permute_rows(dtirot_, perm, 1);
     permute_rows(x0_, perm, 3);
     permute_rows(step0_, perm, 1);
-    if constexpr (Thermostat::present) {
+    if constexpr (sphere_factors) {
       permute_rows(inertia_, perm, 1);
       permute_rows(sqrt_mass_, perm, 1);
       permute_rows(sqrt_inertia_, perm, 1);
     }
+    for_each_term([&](auto& t) {
+      if constexpr (detail::has_permute<std::decay_t<decltype(t)>>::value) t.permute(perm);
+    });
     for (std::size_t i = 0; i < n; ++i) index_[p_.id[i]] = i;
   }
 
@@ -750,15 +792,11 @@ class system {
       }
     }
     }  // scalar rows
-    // Per particle: the partner-side contributions in transposed-list order, gravity, then (without user forces
-    // in between) the thermostat in the same pass.
-    const bool has_gravity = set_.gravity[0] != 0 || set_.gravity[1] != 0 || set_.gravity[2] != 0;
-    const Real g[3] = {set_.gravity[0], set_.gravity[1], set_.gravity[2]};
-    constexpr bool fuse_thermostat =
-        Thermostat::present && Update && std::is_same_v<std::decay_t<Extra>, no_extra_forces>;
-    static_assert(!FinalKick || std::is_same_v<std::decay_t<Extra>, no_extra_forces>,
-                  "the final kick is fused only when no user forces come after the gather");
-    if constexpr (Thermostat::present && Update) thermo_.begin_step(set_.dt, step_);
+    // Per particle: the partner-side contributions in transposed-list order, then the force terms (gravity, the
+    // thermostat, ...) in their order, and the fused final kick.
+    for_each_term([&](auto& t) {
+      if constexpr (detail::has_begin_step<std::decay_t<decltype(t)>, Real>::value) t.begin_step(set_.dt, step_);
+    });
     const std::uint32_t* const t_offsets = nl_.t_offsets.data();
     const motion* const mode = p_.mode.data();
     // raw pointers for the per-particle updates (members would be reloaded through `this` in the loop)
@@ -766,11 +804,11 @@ class system {
     Real* const Wv = p_.omega.data();
     const Real* const dtfm_p = dtfm_.data();
     const Real* const dtirot_p = dtirot_.data();
-    const std::int64_t* const ids = p_.id.data();
-    const Real* const inertia = inertia_.data();
-    const Real* const sqrt_mass = sqrt_mass_.data();
-    const Real* const sqrt_inertia = sqrt_inertia_.data();
-    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
+    // what the terms see; firstprivate: a copy per thread, whose fields the loop keeps in registers (a shared
+    // struct is read through a pointer, and its fields were reloaded for every particle: 10 % more instructions)
+    term_view<Real> tv{q.x, q.v, q.w, q.rad, q.mass, p_.id.data(), inertia_.data(), sqrt_mass_.data(),
+                       sqrt_inertia_.data(), set_.dt, step_};
+    GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_) firstprivate(tv))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       Real* f = F + 3 * i;
@@ -782,14 +820,10 @@ class system {
         const Real* jb = jbuf + 6 * std::size_t(k);
         for (int d = 0; d < 6; ++d) acc[d] += jb[d];
       }
-      // Gravity, the thermostat and the final kick also work on the registers, and f and t are stored once:
-      // reading them back right after storing them element by element stalled on store forwarding.
+      // The terms and the final kick also work on the registers, and f and t are stored once: reading them back
+      // right after storing them element by element stalled on store forwarding.
       if (mode[i] == motion::free) {
-        if (has_gravity)
-          for (int d = 0; d < 3; ++d) acc[d] += q.mass[i] * g[d];
-        if constexpr (fuse_thermostat)
-          thermo_.apply(static_cast<std::uint64_t>(ids[i]), q.mass[i], inertia[i], sqrt_mass[i], sqrt_inertia[i],
-                        V + 3 * i, Wv + 3 * i, acc, acc + 3);
+        std::apply([&](auto&... term) { (term.template add<Update>(tv, i, acc, acc + 3), ...); }, terms_);
         if constexpr (FinalKick) {
           Real* v = V + 3 * i;
           Real* w = Wv + 3 * i;
@@ -805,14 +839,14 @@ class system {
         t[d] = acc[3 + d];
       }
     }
+    static_assert(!FinalKick || std::is_same_v<std::decay_t<Extra>, no_extra_forces>,
+                  "the final kick is fused only when no post-force hook comes after the gather");
     extra(*this);
-    if constexpr (Thermostat::present && Update && !fuse_thermostat) {
-      GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
-      for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
-        const auto i = static_cast<std::size_t>(ii);
-        if (mode[i] == motion::free) apply_thermostat(i);
-      }
-    }
+  }
+
+  template <class F>
+  void for_each_term(F&& f) {
+    std::apply([&](auto&... t) { (f(t), ...); }, terms_);
   }
 
   // Entry e was in contact and is not any more: its history (only when the step advances it) and its
@@ -1008,13 +1042,6 @@ class system {
 #else
   void contact_rows_lanes() {}
 #endif
-
-  void apply_thermostat(std::size_t i) noexcept {
-    if constexpr (Thermostat::present) {
-      thermo_.apply(static_cast<std::uint64_t>(p_.id[i]), p_.mass[i], inertia_[i], sqrt_mass_[i], sqrt_inertia_[i],
-                    p_.v.data() + 3 * i, p_.omega.data() + 3 * i, p_.f.data() + 3 * i, p_.torque.data() + 3 * i);
-    }
-  }
 };
 
 }  // namespace gelmech::dem
