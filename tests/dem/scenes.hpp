@@ -1,6 +1,7 @@
 // Small scenes shared by the DEM tests.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -56,6 +57,18 @@ dem::particles<Real> random_gas(std::size_t n, Real L, Real H, std::uint64_t see
   }
   return ps;
 }
+
+/// Run settings with time step dt, skin and gravity (the rest as dem::settings defaults).
+inline dem::settings<double> run_settings(double dt = 0.02, double skin = 0.2, std::array<double, 3> gravity = {}) {
+  dem::settings<double> s;
+  s.dt = dt;
+  s.skin = skin;
+  s.gravity = gravity;
+  return s;
+}
+
+/// max for error accumulators that keeps a NaN (std::max(m, NaN) returns m, so a NaN would pass a bound check).
+inline double nan_max(double m, double d) { return std::isnan(m) || std::isnan(d) ? std::nan("") : std::max(m, d); }
 
 template <class Real>
 dem::box<Real> periodic_box(Real L, Real H) {

@@ -61,12 +61,6 @@ struct trap {
   }
 };
 
-dem::settings<double> settings_with(double dt, double skin = 0.2) {
-  dem::settings<double> s;
-  s.dt = dt;
-  s.skin = skin;
-  return s;
-}
 }  // namespace
 
 TEST_CASE("dem force terms: a constant field moves a free sphere as velocity Verlet solves it exactly") {
@@ -80,7 +74,7 @@ TEST_CASE("dem force terms: a constant field moves a free sphere as velocity Ver
   const double dt = 0.01;
   const int n = 1000;
   using sys_t = dem::system<seed_l, constant_field>;
-  sys_t s(ps, open_box(40.0), seed_params, settings_with(dt), field);
+  sys_t s(ps, open_box(40.0), seed_params, gelmech_test::run_settings(dt), field);
   s.run(n);
   const auto& p = s.state();
   const std::size_t i = s.index_of(1), j = s.index_of(2);
@@ -95,10 +89,10 @@ TEST_CASE("dem force terms: a constant field moves a free sphere as velocity Ver
     CHECK(p.f[3 * j + d] == 0.0);
   }
   // settings::gravity is the system's first term: g = F/m there and a listed gravity term give the same bits.
-  dem::settings<double> sg = settings_with(dt);
+  dem::settings<double> sg = gelmech_test::run_settings(dt);
   for (int d = 0; d < 3; ++d) sg.gravity[d] = field.force[d] / m;
   dem::system<seed_l> by_settings(ps, open_box(40.0), seed_params, sg);
-  dem::system<seed_l, dem::gravity<double>> by_term(ps, open_box(40.0), seed_params, settings_with(dt),
+  dem::system<seed_l, dem::gravity<double>> by_term(ps, open_box(40.0), seed_params, gelmech_test::run_settings(dt),
                                                      dem::gravity<double>(sg.gravity));
   by_settings.run(n);
   by_term.run(n);
@@ -124,7 +118,7 @@ TEST_CASE("dem force terms: a harmonic trap runs at Verlet's discrete frequency 
   tr.K = K;
   tr.anchor_of[7] = {1.0, -2.0, 3.0};
   const double w = std::sqrt(K / m), dt = 0.05 / w;  // 125 steps per period
-  dem::system<seed_l, trap> s(ps, open_box(40.0), seed_params, settings_with(dt), tr);
+  dem::system<seed_l, trap> s(ps, open_box(40.0), seed_params, gelmech_test::run_settings(dt), tr);
   const double theta = std::acos(1 - 0.5 * (w * dt) * (w * dt));
   const double shadow = 1 - 0.25 * (w * dt) * (w * dt);
   const auto e0 = s.energies();
@@ -134,9 +128,9 @@ TEST_CASE("dem force terms: a harmonic trap runs at Verlet's discrete frequency 
   for (int k = 1; k <= 1000; ++k) {
     s.step();
     const double x = s.state().x[0] - 1.0;
-    worst_x = std::max(worst_x, std::abs(x - A * std::cos(k * theta)));
+    worst_x = gelmech_test::nan_max(worst_x, std::abs(x - A * std::cos(k * theta)));
     const auto e = s.energies();
-    worst_e = std::max(worst_e, std::abs(e.kinetic + shadow * e.terms - E0) / E0);
+    worst_e = gelmech_test::nan_max(worst_e, std::abs(e.kinetic + shadow * e.terms - E0) / E0);
     if (!(e.total() == e.kinetic + e.rotational + e.terms)) FAIL("total() leaves out the terms' energy");
   }
   CHECK(!(worst_x > 1e-12));  // round-off over 8 periods of an amplitude 0.25 at positions ~1
@@ -154,7 +148,7 @@ TEST_CASE("dem force terms: in the setup evaluation without noise, and before th
   tr.K = 0.7;
   tr.anchor_of[3] = {0.1, 0.2, 0.3};
   using terms_t = dem::terms<dem::langevin<double>, trap>;
-  dem::settings<double> st = settings_with(0.01);
+  dem::settings<double> st = gelmech_test::run_settings(0.01);
   st.gravity = {0.0, 0.0, -0.2};
   dem::system<seed_l, terms_t> s(ps, open_box(40.0), seed_params, st,
                                  terms_t(dem::langevin<double>({1e-3, 2.0, true, 11}), tr));
@@ -173,7 +167,7 @@ TEST_CASE("dem force terms: in the setup evaluation without noise, and before th
     const auto& p = sys.state();
     for (int d = 0; d < 3; ++d) {
       const double expected = (d == 2 ? 1.3 * -0.2 : 0.0) - 0.7 * (p.x[d] - tr.anchor_of[3][d]);
-      seen_noise = std::max(seen_noise, std::abs(p.f[d] - expected));
+      seen_noise = gelmech_test::nan_max(seen_noise, std::abs(p.f[d] - expected));
     }
   });
   CHECK(seen_noise > 1e-4);  // the thermostat's force is already in (a hook before it would see 0)
@@ -211,7 +205,7 @@ TEST_CASE("dem force terms: per-particle term data follows the spatial sort, at 
   ps.permute(perm);
   using terms_t = dem::terms<dem::langevin<double>, trap>;
   auto run = [&](int sort_every, int threads) {
-    dem::settings<double> st = settings_with(0.02, 0.05);  // a thin skin: a rebuild every few steps
+    dem::settings<double> st = gelmech_test::run_settings(0.02, 0.05);  // a thin skin: a rebuild every few steps
     st.sort_every = sort_every;
     st.threads = threads;
     st.parallel_threshold = 1;
@@ -232,7 +226,7 @@ TEST_CASE("dem force terms: per-particle term data follows the spatial sort, at 
     for (int d = 0; d < 3; ++d) {
       CHECK(sorted.at(pid)[d] == x[d]);
       CHECK(sorted2.at(pid)[d] == x[d]);
-      moved = std::max(moved, std::abs(x[d] - tr.anchor_of.at(pid)[d]));
+      moved = gelmech_test::nan_max(moved, std::abs(x[d] - tr.anchor_of.at(pid)[d]));
     }
   }
   CHECK(moved > 0.01);  // the particles did move about their anchors

@@ -25,12 +25,6 @@ namespace {
 using seed_l = contact::seed_law<double>;
 const seed_l::params seed_params{{1.0}, {0.005}, {0.5, 0.0}, {1.0, 0.5}, {0.5}};
 
-dem::settings<double> default_settings(double dt = 0.02, double skin = 0.2) {
-  dem::settings<double> s;
-  s.dt = dt;
-  s.skin = skin;
-  return s;
-}
 }  // namespace
 
 TEST_CASE("dem::neighbor_list: same pairs as brute force N^2 with periodic x-y") {
@@ -42,7 +36,7 @@ TEST_CASE("dem::neighbor_list: same pairs as brute force N^2 with periodic x-y")
   ps.x[1] = ps.x[4];
   ps.x[2] = ps.x[5];
   const double skin = 0.35;
-  dem::system<seed_l> sys(ps, periodic_box(L, H), seed_params, default_settings(0.02, skin));
+  dem::system<seed_l> sys(ps, periodic_box(L, H), seed_params, gelmech_test::run_settings(0.02, skin));
   const auto& p = sys.state();
   const auto& nl = sys.neighbors();
   std::set<std::pair<std::int64_t, std::int64_t>> listed;
@@ -88,8 +82,8 @@ TEST_CASE("dem::system: a contact through the periodic boundary equals the same 
   };
   const double L = 6.0;
   dem::box<double> b{{0, 0, 0}, {L, L, 4}, {true, true, false}};
-  dem::system<seed_l> across(make(0.2, L - 0.75), b, seed_params, default_settings());
-  dem::system<seed_l> inside(make(3.2, 3.0 - 0.75), b, seed_params, default_settings());
+  dem::system<seed_l> across(make(0.2, L - 0.75), b, seed_params, gelmech_test::run_settings());
+  dem::system<seed_l> inside(make(3.2, 3.0 - 0.75), b, seed_params, gelmech_test::run_settings());
   for (int k = 0; k < 40; ++k) {  // still in contact (a collision lasts ~110 steps)
     across.step();
     inside.step();
@@ -116,9 +110,9 @@ TEST_CASE("dem::system: contact history survives neighbour rebuilds and spatial 
   // the contacts and their histories are the same, only the summation order of forces differs.
   const double L = 8.0, H = 8.0;
   auto ps = random_gas<double>(120, L, H, 5, 0.6);
-  auto small = default_settings(0.02, 0.05);
+  auto small = gelmech_test::run_settings(0.02, 0.05);
   small.sort_every = 1;
-  auto large = default_settings(0.02, 1.2);
+  auto large = gelmech_test::run_settings(0.02, 1.2);
   dem::system<seed_l> a(ps, periodic_box(L, H), seed_params, small);
   dem::system<seed_l> b(ps, periodic_box(L, H), seed_params, large);
   a.run(1000);
@@ -128,7 +122,7 @@ TEST_CASE("dem::system: contact history survives neighbour rebuilds and spatial 
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const auto ia = a.index_of(ps.id[i]), ib = b.index_of(ps.id[i]);
     for (int k = 0; k < 3; ++k)
-      maxdx = std::max(maxdx, std::abs(a.state().unwrapped(ia, k, a.domain()) - b.state().unwrapped(ib, k, b.domain())));
+      maxdx = gelmech_test::nan_max(maxdx, std::abs(a.state().unwrapped(ia, k, a.domain()) - b.state().unwrapped(ib, k, b.domain())));
   }
   CHECK(maxdx < 1e-9);  // rounding-level differences amplified by ~1000 steps of collisions
   int contacts = 0;
@@ -144,7 +138,7 @@ TEST_CASE("dem::system: frozen and prescribed wall particles; wall forces balanc
       ps.mode[i] = dem::motion::prescribed;
       ps.v[3 * i + 2] = -0.01;  // the top wall closes at V0 = 0.01
     }
-  dem::system<seed_l> sys(ps, periodic_box(L, H + 1), seed_params, default_settings());
+  dem::system<seed_l> sys(ps, periodic_box(L, H + 1), seed_params, gelmech_test::run_settings());
   const auto z0_top = sys.state().x[3 * sys.index_of(ps.id.back())];
   sys.run(500);
   const auto& p = sys.state();
@@ -161,20 +155,20 @@ TEST_CASE("dem::system: frozen and prescribed wall particles; wall forces balanc
 TEST_CASE("dem::system: an unsafe time step fails with a clear error") {
   const auto ps = random_gas<double>(10, 6.0, 6.0, 1);
   try {
-    dem::system<seed_l> sys(ps, periodic_box(6.0, 6.0), seed_params, default_settings(0.5));
+    dem::system<seed_l> sys(ps, periodic_box(6.0, 6.0), seed_params, gelmech_test::run_settings(0.5));
     FAIL("no exception");
   } catch (const gelmech::invalid_argument& e) {
     const std::string m = e.what();
     CHECK(m.find("gelmech::dem::system: dt = 0.5 exceeds the safe limit") == 0);
     CHECK(m.find("tangential mode") != std::string::npos);
   }
-  CHECK_THROWS_WITH_AS(dem::system<seed_l>(ps, periodic_box(6.0, 6.0), seed_params, default_settings(-0.1)),
+  CHECK_THROWS_WITH_AS(dem::system<seed_l>(ps, periodic_box(6.0, 6.0), seed_params, gelmech_test::run_settings(-0.1)),
                        "gelmech::dem::system: dt = -0.1 must be finite and > 0", gelmech::invalid_argument);
   auto dup = ps;
   dup.id[3] = dup.id[4];
-  CHECK_THROWS_AS(dem::system<seed_l>(dup, periodic_box(6.0, 6.0), seed_params, default_settings()),
+  CHECK_THROWS_AS(dem::system<seed_l>(dup, periodic_box(6.0, 6.0), seed_params, gelmech_test::run_settings()),
                   gelmech::invalid_argument);
-  CHECK_THROWS_AS(dem::system<seed_l>(ps, periodic_box(1.5, 6.0), seed_params, default_settings()),
+  CHECK_THROWS_AS(dem::system<seed_l>(ps, periodic_box(1.5, 6.0), seed_params, gelmech_test::run_settings()),
                   gelmech::invalid_argument);  // box shorter than two cutoffs
   // A finite position 2^31 periods or more outside a periodic box: an error naming the particle, not an
   // overflowing image count (found by fuzzing the checkpoint reader).
@@ -182,10 +176,10 @@ TEST_CASE("dem::system: an unsafe time step fails with a clear error") {
   far.x[3 * 2] = 4.46109e213;
   const std::string far_message = "particle id " + std::to_string(far.id[2]) +
                                   " at 4.46109e+213 along axis 0 is more than 2^31 periods outside the box";
-  CHECK_THROWS_WITH_AS(dem::system<seed_l>(far, periodic_box(6.0, 6.0), seed_params, default_settings()),
+  CHECK_THROWS_WITH_AS(dem::system<seed_l>(far, periodic_box(6.0, 6.0), seed_params, gelmech_test::run_settings()),
                        doctest::Contains(far_message.c_str()), gelmech::runtime_error);
   far.x[3 * 2] = 6.0 * 1e6;  // far, but an image count a run can hold: wrapped
-  CHECK_NOTHROW(dem::system<seed_l>(far, periodic_box(6.0, 6.0), seed_params, default_settings()));
+  CHECK_NOTHROW(dem::system<seed_l>(far, periodic_box(6.0, 6.0), seed_params, gelmech_test::run_settings()));
 }
 
 TEST_CASE("dem::langevin: equipartition of translation and rotation, uniform and Gaussian noise") {
@@ -196,7 +190,7 @@ TEST_CASE("dem::langevin: equipartition of translation and rotation, uniform and
     const double kT = 1e-4;
     dem::langevin<double> th({kT, 5.0, true, 99, noise});
     dem::box<double> b{{0, 0, -5}, {30, 30, 10}, {true, true, false}};
-    dem::system<L, dem::langevin<double>> sys(ps, b, {{1.0}}, default_settings(0.02, 0.2), th);
+    dem::system<L, dem::langevin<double>> sys(ps, b, {{1.0}}, gelmech_test::run_settings(0.02, 0.2), th);
     sys.run(2000);  // 8 damping times
     double ek = 0, er = 0;
     const int samples = 200;
@@ -222,7 +216,7 @@ TEST_CASE("dem::system: bitwise identical trajectories on 1 and 2 threads (Brown
   using S = dem::system<seed_l, dem::langevin<double>>;
   const dem::langevin<double> th({(0.6 * 0.01) * (0.6 * 0.01), 100.0, true, 4711});
   auto run = [&](int threads) {
-    auto st = default_settings(0.05, 0.2);
+    auto st = gelmech_test::run_settings(0.05, 0.2);
     st.sort_every = 3;
     st.threads = threads;
     st.parallel_threshold = 0;  // parallel loops even for this small scene
@@ -251,7 +245,7 @@ TEST_CASE("dem::system: the pair loop's lane form gives bitwise the one-contact-
   auto ps = random_gas<double>(300, L, H, 8, 0.05);
   const dem::langevin<double> th({(0.6 * 0.02) * (0.6 * 0.02), 50.0, true, 99});
   auto run = [&](bool lanes, int threads, bool dispatch = true) {
-    auto st = default_settings(0.05, 0.2);
+    auto st = gelmech_test::run_settings(0.05, 0.2);
     st.sort_every = 3;
     st.threads = threads;
     st.parallel_threshold = 0;

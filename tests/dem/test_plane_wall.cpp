@@ -24,13 +24,6 @@ using friction_l = contact::law<contact::normal::hooke<double>, contact::cohesio
 const double k_n = 1.3, F0 = 0.007, gamma_n = 0.4, gamma_t = 0.3, k_t = 0.9, mu = 0.45, mu_r = 0.35;
 const seed_l::params seed_params{{k_n}, {F0}, {gamma_n, gamma_t}, {k_t, mu}, {mu_r}};
 
-dem::settings<double> settings_with(double dt, std::array<double, 3> g = {0, 0, 0}) {
-  dem::settings<double> s;
-  s.dt = dt;
-  s.skin = 0.1;
-  s.gravity = g;
-  return s;
-}
 
 template <class Law>
 dem::plane_wall<Law> floor_at(double z, const typename Law::params& lp, double velocity = 0, int side = 1) {
@@ -49,7 +42,7 @@ TEST_CASE("dem::plane_wall: a sphere at rest on a floor overlaps it by (m g + F0
   ps.add(5, {0.3, -0.2, 1.0 + R}, R, m, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
   using wall_t = dem::plane_wall<seed_l>;
   const double dt = 0.05 * 2 * M_PI / std::sqrt(k_n / m);
-  dem::system<seed_l, wall_t> s(ps, open_box(20.0), seed_params, settings_with(dt, {0, 0, -g}),
+  dem::system<seed_l, wall_t> s(ps, open_box(20.0), seed_params, gelmech_test::run_settings(dt, 0.1, {0, 0, -g}),
                                 floor_at<seed_l>(1.0, seed_params));
   s.run(20000);  // damping time 2/gamma_n = 5: 100 of them
   const double delta = 1.0 + R - s.state().x[2];
@@ -78,7 +71,7 @@ TEST_CASE("dem::plane_wall: a damped bounce off a floor and a ceiling has the re
       ps.add(9, {0.1, 0.2, w + side * (R + 0.2)}, R, m, dem::motion::free, 0, {0, 0, -side * v_in}, {0, 0, 0});
       using wall_t = dem::plane_wall<bounce_l>;
       const double dt = tc / (200 << halve);
-      dem::system<bounce_l, wall_t> s(ps, open_box(20.0), lp, settings_with(dt), floor_at<bounce_l>(w, lp, 0, side));
+      dem::system<bounce_l, wall_t> s(ps, open_box(20.0), lp, gelmech_test::run_settings(dt, 0.1), floor_at<bounce_l>(w, lp, 0, side));
       s.run(static_cast<std::size_t>((0.2 / v_in + 3 * tc) / dt));
       CHECK(s.term<wall_t>().contacts() == 0);
       const double v_out = side * s.state().v[2];
@@ -98,7 +91,7 @@ TEST_CASE("dem::plane_wall: a floor moving at constant velocity carries a restin
   ps.add(2, {0.0, 0.0, R - (m * g + F0) / k_n}, R, m, dem::motion::free, 0, {0, 0, u}, {0, 0, 0});
   using wall_t = dem::plane_wall<seed_l>;
   const double dt = 0.02;
-  dem::system<seed_l, wall_t> s(ps, open_box(20.0), seed_params, settings_with(dt, {0, 0, -g}),
+  dem::system<seed_l, wall_t> s(ps, open_box(20.0), seed_params, gelmech_test::run_settings(dt, 0.1, {0, 0, -g}),
                                 floor_at<seed_l>(0.0, seed_params, u));
   const std::size_t n = 3000;
   s.run(n);
@@ -120,7 +113,7 @@ TEST_CASE("dem::plane_wall: a sliding sphere ends rolling at v0 a^2 / (0.4 R^2 +
   dem::particles<double> ps;
   ps.add(4, {0.0, 0.0, R - delta}, R, m, dem::motion::free, 0, {v0, 0, 0}, {0, 0, 0});
   using wall_t = dem::plane_wall<friction_l>;
-  dem::system<friction_l, wall_t> s(ps, open_box(200.0), lp, settings_with(0.02, {0, 0, -g}),
+  dem::system<friction_l, wall_t> s(ps, open_box(200.0), lp, gelmech_test::run_settings(0.02, 0.1, {0, 0, -g}),
                                     floor_at<friction_l>(0.0, lp));
   s.run(40000);
   const double v_end = v0 * a * a / (0.4 * R * R + a * a);
@@ -137,15 +130,15 @@ TEST_CASE("dem::plane_wall: an undamped bounce under gravity conserves kinetic +
   ps.add(1, {0.0, 0.0, 2.0}, R, m, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
   using wall_t = dem::plane_wall<bounce_l>;
   const double dt = 0.01 * 2 * M_PI / std::sqrt(k_n / m);
-  dem::system<bounce_l, wall_t> s(ps, open_box(20.0), lp, settings_with(dt, {0, 0, -g}), floor_at<bounce_l>(0.0, lp));
+  dem::system<bounce_l, wall_t> s(ps, open_box(20.0), lp, gelmech_test::run_settings(dt, 0.1, {0, 0, -g}), floor_at<bounce_l>(0.0, lp));
   const auto e0 = s.energies();
   const double E0 = e0.total();
   double worst = 0, in_contact = 0;
   for (int k = 0; k < 20000; ++k) {
     s.step();
     const auto e = s.energies();
-    worst = std::max(worst, std::abs(e.total() - E0));
-    in_contact = std::max(in_contact, e.terms);
+    worst = gelmech_test::nan_max(worst, std::abs(e.total() - E0));
+    in_contact = gelmech_test::nan_max(in_contact, e.terms);
   }
   CAPTURE(worst);
   CAPTURE(in_contact);
@@ -175,7 +168,7 @@ TEST_CASE("dem::plane_wall: checkpoints, the spatial sort and threads leave the 
   using wall_t = dem::plane_wall<seed_l>;
   using terms_t = dem::terms<wall_t, dem::langevin<double>>;
   auto make = [&](const dem::particles<double>& p, int sort_every, int threads) {
-    dem::settings<double> st = settings_with(0.02, {0, 0, -0.01});
+    dem::settings<double> st = gelmech_test::run_settings(0.02, 0.1, {0, 0, -0.01});
     st.skin = 0.02;
     st.sort_every = sort_every;
     st.threads = threads;
@@ -197,7 +190,7 @@ TEST_CASE("dem::plane_wall: checkpoints, the spatial sort and threads leave the 
   const auto fw_ref = plain->term<wall_t>().wall_force();
   CHECK(plain->term<wall_t>().contacts() == 64);
   double hist = 0;
-  for (const auto& r : plain->term<wall_t>().records()) hist = std::max(hist, std::abs(r.history[0]));
+  for (const auto& r : plain->term<wall_t>().records()) hist = gelmech_test::nan_max(hist, std::abs(r.history[0]));
   CHECK(hist > 1e-4);  // the springs are loaded
 
   for (int threads : {1, 2}) {
@@ -234,6 +227,6 @@ TEST_CASE("dem::plane_wall: checkpoints, the spatial sort and threads leave the 
   // increment): close, not equal
   double diff = 0;
   for (const auto& [pid, x] : ref)
-    for (int d = 0; d < 3; ++d) diff = std::max(diff, std::abs(x[d] - resumed1.at(pid)[d]));
+    for (int d = 0; d < 3; ++d) diff = gelmech_test::nan_max(diff, std::abs(x[d] - resumed1.at(pid)[d]));
   CHECK(diff < 1e-3);
 }
