@@ -230,3 +230,94 @@ TEST_CASE("dem::plane_wall: checkpoints, the spatial sort and threads leave the 
     for (int d = 0; d < 3; ++d) diff = gelmech_test::nan_max(diff, std::abs(x[d] - resumed1.at(pid)[d]));
   CHECK(diff < 1e-3);
 }
+
+namespace {
+// The forces of the wall at setup (no history yet) on spheres at rest at the given heights above a floor at z = 0,
+// each far from the others; returns (f_z, torque_y) per sphere.
+template <class Law>
+std::vector<std::array<double, 4>> setup_wall_forces(const typename Law::params& lp, const std::vector<double>& z,
+                                                     double R, double m, std::array<double, 3> shear) {
+  dem::particles<double> ps;
+  for (std::size_t k = 0; k < z.size(); ++k)
+    ps.add(static_cast<std::int64_t>(k + 1), {3.0 * double(k) - 6, 0.5, z[k]}, R, m, dem::motion::free, 0, {0, 0, 0},
+           {0, 0, 0});
+  typename dem::plane_wall<Law>::params p;
+  p.axis = 2;
+  p.position = 0;
+  p.shear = shear;
+  using wall_t = dem::plane_wall<Law>;
+  dem::system<Law, wall_t> s(ps, open_box(20.0), lp, gelmech_test::run_settings(0.01, 0.1, {0, 0, 0}),
+                             wall_t(p, Law::mix(lp)));
+  std::vector<std::array<double, 4>> out;
+  const auto& q = s.state();
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    const std::size_t i = s.index_of(static_cast<std::int64_t>(k + 1));
+    out.push_back({q.f[3 * i], q.f[3 * i + 2], q.torque[3 * i + 1], q.torque[3 * i]});
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("dem::plane_wall: gelmech's wall is a solid half-space, the engines' planes are two-sided sheets") {
+  // Spheres at z = 0.3, -0.3 and -0.7 against a floor at 0 (R = 0.5). gelmech (seed convention): everything below
+  // the plane is wall, overlaps 0.2, 0.8 and 1.2, pushed up. LIGGGHTS' primitive and LAMMPS' zplane walls are
+  // sheets: the sphere below is pushed down (overlap 0.5 - 0.3) and the one 0.7 below does not touch.
+  const double R = 0.5, m = 1.1;
+  const std::vector<double> z{0.3, -0.3, -0.7};
+  const auto seed = setup_wall_forces<seed_l>(seed_params, z, R, m, {0, 0, 0});
+  const double seed_fz[3] = {k_n * 0.2 - F0, k_n * 0.8 - F0, k_n * 1.2 - F0};
+  contact::liggghts_law<double>::params lig{};
+  lig.normal.k_n = k_n;
+  lig.damping = {gamma_n, gamma_t};
+  lig.tangential = {k_t, mu};
+  lig.rolling.mu_r = mu_r;
+  const auto lg = setup_wall_forces<contact::liggghts_law<double>>(lig, z, R, m, {0, 0, 0});
+  contact::lammps_law<double>::params lmp{};
+  lmp.normal.k_n = k_n;
+  lmp.damping = {gamma_n, gamma_t};
+  lmp.tangential = {k_t, mu};
+  lmp.rolling = {0.8, 0.05, mu_r};
+  const auto lm = setup_wall_forces<contact::lammps_law<double>>(lmp, z, R, m, {0, 0, 0});
+  // 0.5 - 0.3 and 0.3 - 0.5 carry the rounding of z: 1e-15 of k_n R
+  const double engine_fz[3] = {k_n * 0.2, -k_n * 0.2, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(!(std::abs(seed[k][1] - seed_fz[k]) > 1e-14));
+    CHECK(!(std::abs(lg[k][1] - engine_fz[k]) > 1e-14));
+    CHECK(!(std::abs(lm[k][1] - engine_fz[k]) > 1e-14));
+  }
+}
+
+TEST_CASE("dem::plane_wall: a sheared floor drags a resting sphere with gamma_t m u, the torque's lever per convention") {
+  // A sphere at rest overlapping a floor whose surface moves at u along x: the slip velocity is -u, so the first
+  // (setup) tangential force is the damping gamma_t m u along +x (the spring is still 0; below the Coulomb cap),
+  // and the torque about y is -lever gamma_t m u: lever R - delta/2 in the seed's and LIGGGHTS' walls, R in LAMMPS'
+  // (docs/engines.md 7.6). k_n delta = 0.065 >> gamma_t m u / mu, so no cap is reached.
+  const double R = 0.5, m = 1.1, delta = 0.05, u = 0.03;
+  const double ft = gamma_t * m * u;
+  const auto seed = setup_wall_forces<seed_l>(seed_params, {R - delta}, R, m, {u, 0, 0});
+  contact::liggghts_law<double>::params lig{};
+  lig.normal.k_n = k_n;
+  lig.damping = {gamma_n, gamma_t};
+  lig.tangential = {k_t, mu};
+  lig.rolling.mu_r = mu_r;
+  const auto lg = setup_wall_forces<contact::liggghts_law<double>>(lig, {R - delta}, R, m, {u, 0, 0});
+  contact::lammps_law<double>::params lmp{};
+  lmp.normal.k_n = k_n;
+  lmp.damping = {gamma_n, gamma_t};
+  lmp.tangential = {k_t, mu};
+  lmp.rolling = {0.8, 0.05, mu_r};
+  const auto lm = setup_wall_forces<contact::lammps_law<double>>(lmp, {R - delta}, R, m, {u, 0, 0});
+  const double tol = 1e-14 * ft;
+  for (const auto& r : {seed[0], lg[0], lm[0]}) CHECK(!(std::abs(r[0] - ft) > tol));
+  CHECK(!(std::abs(seed[0][2] + (R - delta / 2) * ft) > tol));
+  CHECK(!(std::abs(lg[0][2] + (R - delta / 2) * ft) > tol));
+  CHECK(!(std::abs(lm[0][2] + R * ft) > tol));
+  for (const auto& r : {seed[0], lg[0], lm[0]}) CHECK(r[3] == 0.0);  // no torque about x
+
+  typename dem::plane_wall<seed_l>::params bad;
+  bad.axis = 2;
+  bad.shear = {0.01, 0, 0.02};
+  CHECK_THROWS_WITH_AS(dem::plane_wall<seed_l>(bad, seed_l::mix(seed_params)),
+                       doctest::Contains("shear"), gelmech::invalid_argument);
+}

@@ -129,8 +129,23 @@ struct deviation {
   std::vector<double> per_frame;  // max over quantities of the relative deviation, per frame
 };
 
+/// The scene's plane walls (README: `walls`), each with the pair law's coefficients (the engines' inputs give the
+/// walls the particles' own material).
 template <class Law>
-deviation compare(const json& scene, const std::string& engine, const typename Law::params& lp) {
+dem::plane_wall<Law> wall_of(const json& w, const typename Law::params& lp) {
+  typename dem::plane_wall<Law>::params p;
+  const std::string axis = w.at("axis");
+  REQUIRE_MESSAGE((axis == "x" || axis == "y" || axis == "z"), "wall axis " << axis);
+  p.axis = axis[0] - 'x';
+  p.position = w.at("position");
+  p.side = w.at("side");
+  if (w.contains("shear") && !w.at("shear").is_null()) p.shear = vec<double>(w.at("shear"));
+  return dem::plane_wall<Law>(p, Law::mix(lp));
+}
+
+template <class Law, class Terms = dem::no_thermostat>
+deviation compare(const json& scene, const std::string& engine, const typename Law::params& lp,
+                  Terms terms = Terms{}) {
   const auto ps = particles_of(scene);
   const std::size_t atoms = ps.size(), frames = scene.at("nsteps").get<std::size_t>() + 1;
   const auto ref = read_f64(data_dir() + "/" + scene.at("name").get<std::string>() + "." + engine + ".f64",
@@ -139,7 +154,7 @@ deviation compare(const json& scene, const std::string& engine, const typename L
   st.dt = scene.at("dt");
   st.skin = scene.at("skin");
   if (!scene.at("external").at("gravity").is_null()) st.gravity = vec<double>(scene.at("external").at("gravity"));
-  dem::system<Law> sys(ps, box_of(scene), lp, st);
+  dem::system<Law, Terms> sys(ps, box_of(scene), lp, st, std::move(terms));
   // the central pair spring of the sliding and rolling scenes: F_a = K (x_b - x_a), F_b = K (x_a - x_b)
   const json& spring = scene.at("external").at("pair_spring");
   std::size_t ia = 0, ib = 0;
@@ -217,15 +232,27 @@ std::string report(const std::string& name, const std::string& engine, const dev
   return os.str();
 }
 
+/// The scene with its walls as force terms (the engines define them after gravity, so they follow it here too).
+template <class Law>
+deviation compare_scene(const json& scene, const std::string& engine, const typename Law::params& lp) {
+  const json walls = scene.value("walls", json::array());
+  if (walls.empty()) return compare<Law>(scene, engine, lp);
+  using wall_t = dem::plane_wall<Law>;
+  if (walls.size() == 1) return compare<Law>(scene, engine, lp, dem::terms<wall_t>(wall_of<Law>(walls[0], lp)));
+  REQUIRE_MESSAGE(walls.size() == 2, "the engine test builds scenes with up to two plane walls");
+  return compare<Law>(scene, engine, lp,
+                      dem::terms<wall_t, wall_t>(wall_of<Law>(walls[0], lp), wall_of<Law>(walls[1], lp)));
+}
+
 void check_scene(const std::string& name) {
   const json scene = read_json(scene_dir() + "/" + name + ".json");
   for (const auto& e : scene.at("engines")) {
     const std::string engine = e;
     deviation d;
     if (engine == "liggghts") {
-      d = compare<contact::liggghts_law<double>>(scene, engine, liggghts_params(scene.at("contact").at(engine)));
+      d = compare_scene<contact::liggghts_law<double>>(scene, engine, liggghts_params(scene.at("contact").at(engine)));
     } else {
-      d = compare<contact::lammps_law<double>>(scene, engine, lammps_params(scene.at("contact").at(engine)));
+      d = compare_scene<contact::lammps_law<double>>(scene, engine, lammps_params(scene.at("contact").at(engine)));
     }
     MESSAGE(report(name, engine, d));
     CAPTURE(engine);
@@ -257,4 +284,9 @@ TEST_CASE("engines::oblique_distinct: big and small sphere, distinct coefficient
 }
 TEST_CASE("engines::cluster_distinct: two sizes, periodic x-y, walls, gravity, distinct coefficients") {
   check_scene("cluster_distinct");
+}
+// Plane walls (LIGGGHTS fix wall/gran primitive zplane, LAMMPS fix wall/gran zplane): a floor with a moving surface
+// and a ceiling, two sizes, distinct coefficients; the engines' wall levers and rolling (docs/engines.md 7.6).
+TEST_CASE("engines::plane_walls: a sheared floor and a ceiling, two sizes, distinct coefficients") {
+  check_scene("plane_walls");
 }

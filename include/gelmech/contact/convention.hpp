@@ -18,6 +18,15 @@ enum class history_update {
   increment_then_project,  ///< add v_t dt, then project onto the new tangent plane, no rescale (LIGGGHTS)
 };
 
+/// How a sphere meets a plane wall (dem::plane_wall; docs/engines.md 7.6). With h the sphere centre's distance
+/// from the plane along its normal axis (x - w):
+enum class wall_contact {
+  one_sided,           ///< gelmech: spheres on the wall's side only, contact while side h < R, r = side h, n = side e
+  liggghts_primitive,  ///< LIGGGHTS `primitive type 1 zplane`: two-sided, contact while |h| - R <= 0,
+                       ///< delta = R - |h|, r = R - delta (recomputed), n = h (1/r) e
+  lammps_plane,        ///< LAMMPS `zplane lo hi`: two-sided, contact while h^2 <= R^2, r = sqrt(h^2), n = h (1/r) e
+};
+
 /// The seed paper's model (the default): caps on the elastic normal force k_n delta; objective history
 /// (rotated with the contact); rolling spring k_r = k_t D^2/4, cap mu_r (D/2) k_n delta (Eq. 2-4) with
 /// D -> 4 R_eff, i.e. D for equal spheres; tangential velocity and torque lever at the contact point R - delta/2.
@@ -34,6 +43,10 @@ struct seed_convention {
   static constexpr bool cap_rewrite_at_setup = false;
   static constexpr bool rolling_increment_at_setup = false;
   static constexpr bool two_sided_periodic_pairs = false;
+  // Plane walls: one-sided, the pair levers (R - delta/2 for slip and torque), epsd2 sees the sphere's omega.
+  static constexpr wall_contact wall = wall_contact::one_sided;
+  static constexpr bool wall_torque_full_radius = false;
+  static constexpr bool wall_rolling_scaled_omega = false;
   static constexpr const char* name = "seed";
 };
 
@@ -61,6 +74,11 @@ struct liggghts_convention {
   /// A pair through the periodic boundary is two ghost pairs, but LIGGGHTS negates every history value on
   /// transfer, which is right for its odd histories: one-sided evaluation is equivalent.
   static constexpr bool two_sided_periodic_pairs = false;
+  /// Plane walls as `fix wall/gran ... primitive`: the pair levers, but epsd2 rolls with the surface model's wall
+  /// rotation omega (R - delta/2)/r, r = R - delta (docs/engines.md 7.6).
+  static constexpr wall_contact wall = wall_contact::liggghts_primitive;
+  static constexpr bool wall_torque_full_radius = false;
+  static constexpr bool wall_rolling_scaled_omega = true;
   static constexpr const char* name = "liggghts";
 };
 
@@ -83,6 +101,11 @@ struct lammps_convention {
   /// rebuild that makes a direct pair periodic hands the second side the negated history, rolling included
   /// (LAMMPS' sign bug for `rolling sds`, docs/engines.md 5b). The DEM kernel reproduces this in this mode only.
   static constexpr bool two_sided_periodic_pairs = true;
+  /// Plane walls as `fix wall/gran ... zplane`: the tangential torque's lever is the full radius R there (its
+  /// pairs use R - delta/2; the slip velocity uses R in both), rolling as between pairs (docs/engines.md 7.6).
+  static constexpr wall_contact wall = wall_contact::lammps_plane;
+  static constexpr bool wall_torque_full_radius = true;
+  static constexpr bool wall_rolling_scaled_omega = false;
   static constexpr const char* name = "lammps";
 };
 

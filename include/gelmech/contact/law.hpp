@@ -30,6 +30,11 @@ template <class Piece>
 struct piece_convention<Piece, std::void_t<typename Piece::convention>> {
   using type = typename Piece::convention;
 };
+/// Whether a tangential or rolling piece has a wall form apply_wall (else a wall contact uses apply).
+template <class Piece, class = void>
+struct piece_has_wall_form : std::false_type {};
+template <class Piece>
+struct piece_has_wall_form<Piece, std::void_t<decltype(&Piece::template apply_wall<true>)>> : std::true_type {};
 template <class A, class B>
 inline constexpr bool conventions_agree =
     std::is_void_v<A> || std::is_void_v<B> || std::is_same_v<A, B>;
@@ -153,6 +158,21 @@ struct law {
   template <bool Update = true>
   GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<real>& s, real* history,
                                           force_torque<real>& out) noexcept {
+    apply_contact<Update, false>(c, s, history, out);
+  }
+
+  /// The contact of sphere i with a plane wall (dem::plane_wall: radius_j = 0, omega_j = 0, R_eff = R_i,
+  /// m_eff = m_i): apply() with the tangential and rolling pieces' wall forms where they have one (the engines'
+  /// wall levers, docs/engines.md 7.6; the seed's are the pair levers).
+  template <bool Update = true>
+  static void apply_wall(const coeffs& c, const pair_state<real>& s, real* history, force_torque<real>& out) noexcept {
+    apply_contact<Update, true>(c, s, history, out);
+  }
+
+ private:
+  template <bool Update, bool Wall>
+  GELMECH_ALWAYS_INLINE static void apply_contact(const coeffs& c, const pair_state<real>& s, real* history,
+                                                  force_torque<real>& out) noexcept {
     out = force_torque<real>{};
     Normal::apply(c.normal, s, out);
     if constexpr (Cohesion::present) Cohesion::apply(c.cohesion, s, out);
@@ -160,13 +180,26 @@ struct law {
     out.force = out.fn_total() * s.n;
     if constexpr (Tangential::present || Rolling::present) {
       const real cap = cap_force(out);
-      if constexpr (Tangential::present)
-        Tangential::template apply<Update>(c.tangential, s, Damping::tangential(c.damping, s), cap, history + tangential_offset,
-                          out);
-      if constexpr (Rolling::present) Rolling::template apply<Update>(c.rolling, s, cap, history + rolling_offset, out);
+      if constexpr (Tangential::present) {
+        if constexpr (Wall && detail::piece_has_wall_form<Tangential>::value) {
+          Tangential::template apply_wall<Update>(c.tangential, s, Damping::tangential(c.damping, s), cap,
+                                                  history + tangential_offset, out);
+        } else {
+          Tangential::template apply<Update>(c.tangential, s, Damping::tangential(c.damping, s), cap,
+                                             history + tangential_offset, out);
+        }
+      }
+      if constexpr (Rolling::present) {
+        if constexpr (Wall && detail::piece_has_wall_form<Rolling>::value) {
+          Rolling::template apply_wall<Update>(c.rolling, s, cap, history + rolling_offset, out);
+        } else {
+          Rolling::template apply<Update>(c.rolling, s, cap, history + rolling_offset, out);
+        }
+      }
     }
   }
 
+ public:
 #if GELMECH_HAS_LANES
   /// apply<true> for W contacts at once: lane l of `out` and the history at history[l] are bitwise what apply()
   /// gives contact l (the same operations in the same order; branches become selects). Requires lanes_supported.

@@ -19,6 +19,9 @@
 //   rolling:    coeffs mix(const params&, Real k_t) (k_t: the tangential piece's stiffness);  template <bool Update>
 //               void apply(c, s, Real cap, Real* history, out);  Real energy(c, s, const Real* history) and
 //               Real stiffness(c, s) [force length / rad] (when present)
+// Optional for tangential and rolling pieces: template <bool Update> void apply_wall(...), the same signature as
+// apply, for a sphere's contact with a plane wall (law::apply_wall, dem::plane_wall); without it a wall contact
+// uses apply.
 // A law answers the kernel's and the time step's questions through these (law::normal_stiffness, ::damping, ...),
 // never through a piece's field names, so a new piece (e.g. a Hertz normal force) works with every caller.
 #pragma once

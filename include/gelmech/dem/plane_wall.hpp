@@ -1,15 +1,15 @@
 // A plane wall: an infinite flat wall normal to x, y or z, optionally moving along its normal at constant
-// velocity, in contact with every free sphere that reaches it through a contact law (any contact::law: the same
-// pieces as between particles, with their tangential and rolling history per sphere). A force term
-// (dem/force_terms.hpp): dem::system<Law, dem::terms<dem::plane_wall<Law>, ...>>.
+// velocity and with a surface moving in its own plane (`shear`), in contact with every free sphere that reaches it
+// through a contact law (any contact::law: the same pieces as between particles, with their tangential and rolling
+// history per sphere). A force term (dem/force_terms.hpp): dem::system<Law, dem::terms<dem::plane_wall<Law>, ...>>.
 //
 // The wall is a body of infinite radius and mass, as LIGGGHTS' `fix wall/gran ... primitive type 1 zplane` and
-// LAMMPS' `fix wall/gran ... zplane` model it: for sphere i at distance h = side (x_i - w(t)) from the plane,
-//   n = side e_axis, r = h, delta = R_i - h (contact while h < R_i), R_eff = R_i, m_eff = m_i,
-//   v_rel = v_i - u e_axis, omega_j = 0,
-// and the wall's own radius is 0 (it has no spin to carry: its lever arm multiplies omega_j = 0). The law sees a
-// pair_state like any other, so a law that works between spheres works against the wall. The position is absolute,
-// w(t) = w0 + u t (as a prescribed particle moves: no drift over long runs).
+// LAMMPS' `fix wall/gran ... zplane` model it: for sphere i at signed distance h = x_i - w(t) from the plane,
+//   R_eff = R_i, m_eff = m_i, v_rel = v_i - u e_axis - shear, omega_j = 0, radius_j = 0,
+// and the law's convention decides what is wall (contact::wall_contact): the seed's is the half-space behind the
+// plane (contact while side h < R_i, r = side h, n = side e_axis); LIGGGHTS' and LAMMPS' are two-sided sheets with
+// their own arithmetic for r and n (docs/engines.md 7.6). The law evaluates the contact with Law::apply_wall (the
+// engines' wall levers). The position is absolute, w(t) = w0 + u t (as a prescribed particle moves: no drift).
 //
 // Per sphere the wall keeps the law's history (reset when the contact opens, as between particles), whether it is
 // in contact, and the force the sphere exerts on the wall; wall_force() sums those in particle order (the same
@@ -17,12 +17,14 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "gelmech/contact/convention.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/force_terms.hpp"
@@ -41,8 +43,12 @@ class plane_wall {
   struct params {
     int axis = 2;           ///< the wall's normal axis: 0 (x), 1 (y) or 2 (z)
     Real position = 0;      ///< w0: the plane's coordinate along the axis at step 0 [D]
-    int side = 1;           ///< +1: the spheres are on the + side (a floor); -1: on the - side (a ceiling)
+    int side = 1;           ///< +1: the spheres are on the + side (a floor); -1: on the - side (a ceiling);
+                            ///< the engines' two-sided walls (their conventions) do not use it
     Real velocity = 0;      ///< u: the plane's velocity along the axis [D/t]
+    /// The wall surface's velocity in its own plane [D/t] (the engines' `shear dim v`): the plane stays where it
+    /// is, the spheres feel a moving surface. Its component along the axis must be 0 (use `velocity`).
+    std::array<Real, 3> shear{};
   };
 
   /// One sphere's contact with the wall, for a checkpoint.
@@ -59,6 +65,10 @@ class plane_wall {
       throw_invalid_argument(where, "side", p.side, "must be +1 (spheres above the plane) or -1 (below)");
     require_finite(where, "position", p.position);
     require_finite(where, "velocity", p.velocity);
+    for (int d = 0; d < 3; ++d) require_finite(where, "shear", p.shear[d]);
+    if (p.shear[p.axis] != 0)
+      throw_invalid_argument(where, "shear", p.shear[p.axis],
+                             "must lie in the wall's plane: its component along the axis moves the plane (`velocity`)");
   }
 
   const params& parameters() const noexcept { return p_; }
@@ -96,7 +106,7 @@ class plane_wall {
       return;
     }
     contact::force_torque<Real> out;
-    Law::template apply<Update>(coeffs_, s, history_.data() + i * history_size, out);
+    Law::template apply_wall<Update>(coeffs_, s, history_.data() + i * history_size, out);
     active_[i] = 1;
     for (int d = 0; d < 3; ++d) {
       f[d] += out.force[d];
@@ -184,21 +194,40 @@ class plane_wall {
 
   bool geometry(const Real* x, const Real* v, const Real* w, const Real* rad, const Real* mass, std::size_t i, Real dt,
                 contact::pair_state<Real>& s) const noexcept {
+    using contact::wall_contact;
+    constexpr wall_contact rule = Law::convention::wall;
     const int a = p_.axis;
-    const Real side = Real(p_.side);
-    const Real h = side * (x[3 * i + a] - w_);
     const Real R = rad[i];
-    if (!(h < R)) return false;
+    const Real dx = x[3 * i + a] - w_;  // the centre's signed distance from the plane
     s.n = vec3::Zero();
-    s.n[a] = side;
-    s.rsq = h * h;
-    s.r = h;
-    s.delta = R - h;
+    if constexpr (rule == wall_contact::one_sided) {
+      const Real h = Real(p_.side) * dx;
+      if (!(h < R)) return false;
+      s.n[a] = Real(p_.side);
+      s.r = h;
+      s.delta = R - h;
+    } else if constexpr (rule == wall_contact::liggghts_primitive) {
+      // Plane::resolveContact and FixWallGranBase::compute_force: the gap |h| - R, the overlap its negative,
+      // r = R - overlap, n = h (1/r) (which may differ from +-1 in the last bit)
+      const Real gap = (dx > 0 ? dx : -dx) - R;
+      if (!(gap <= 0)) return false;
+      s.delta = -gap;
+      s.r = R - s.delta;
+      s.n[a] = dx * (Real(1) / s.r);
+    } else {
+      // FixWallGran::post_force / granular: rsq = h^2 <= R^2, r = sqrt(rsq), n = h (1/r), delta = R - r
+      const Real rsq = dx * dx;
+      if (!(rsq <= R * R)) return false;
+      s.r = std::sqrt(rsq);
+      s.n[a] = dx * (Real(1) / s.r);
+      s.delta = R - s.r;
+    }
+    s.rsq = s.r * s.r;
     s.radius_i = R;
     s.radius_j = 0;
     s.m_eff = mass[i];
     s.r_eff = R;
-    s.v_rel = vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    s.v_rel = vec3(v[3 * i] - p_.shear[0], v[3 * i + 1] - p_.shear[1], v[3 * i + 2] - p_.shear[2]);
     s.v_rel[a] -= p_.velocity;
     s.omega_i = vec3(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
     s.omega_j = vec3::Zero();

@@ -225,6 +225,7 @@ def scenes():
                     [particle(1, (-0.4995, 0.0, 0.0), w=(0.0, 0.0, 0.05)),
                      particle(2, (0.4995, 0.0, 0.0), w=(0.0, 0.0, -0.05))], lmp=lmp_p))
     out += distinct_scenes()
+    out += wall_scenes()
     return out
 
 
@@ -301,6 +302,34 @@ def distinct_scenes():
                     [True, True, False], both, free + bottom + top, gravity=[0.0, 0.0, -0.05], seed=seed,
                     **contacts))
     return out
+
+
+def wall_scenes():
+    """Spheres against plane walls (LIGGGHTS fix wall/gran primitive zplane, LAMMPS fix wall/gran zplane): a
+    floor whose surface moves along x (`shear`) and a resting ceiling; two sizes, every coefficient distinct."""
+    both = ["liggghts", "lammps"]
+    big = dict(d=D_BIG, rho=RHO_BIG)
+    small = dict(d=D_SMALL, rho=RHO_SMALL)
+    free = [
+        # big, 0.02 above the floor, launched along x with spin about all axes: slides, then rolls
+        particle(1, (-2.0, 0.0, 0.62), v=(0.12, 0.03, -0.05), w=(0.2, -0.1, 0.3), **big),
+        # small pair near the floor closing on each other: wall and pair contacts at once
+        particle(2, (0.0, 0.0, 0.45), v=(-0.05, 0.08, -0.02), w=(-0.3, 0.1, 0.2), **small),
+        particle(3, (-0.83, 0.05, 0.43), v=(0.06, -0.02, -0.03), w=(0.1, 0.25, -0.15), **small),
+        # big, rising into the ceiling (z = 3, contact from z = 2.4) against gravity, spinning
+        particle(4, (2.4, 1.2, 2.25), v=(-0.04, 0.02, 0.2), w=(0.1, 0.3, -0.2), **big),
+        # small, dropped from 0.3 above the floor: impact, rebound, then rest and roll
+        particle(5, (1.6, -1.2, 0.7), v=(0.0, 0.05, 0.0), w=(0.0, 0.0, 0.4), **small),
+    ]
+    walls = [{"axis": "z", "position": 0.0, "side": 1, "shear": [0.05, 0.0, 0.0]},
+             {"axis": "z", "position": 3.0, "side": -1, "shear": None}]
+    desc = ("5 free spheres (2 big: D = 1.2, rho = 1.7; 3 small: D = 0.8, rho = 2.3) between a plane floor at z = 0 "
+            "whose surface moves along x at 0.05 and a resting plane ceiling at z = 3, gravity 0.05 (-z): sliding "
+            "and rolling on the moving floor (the wall's rolling history), a small pair touching each other and the "
+            "floor, a big sphere rising into the ceiling, a small one dropped onto the floor; every contact "
+            "coefficient distinct (the walls use the particles' own)")
+    return [base("plane_walls", desc, 600, [-4.0, -4.0, -1.0], [4.0, 4.0, 4.0], [False, False, False], both, free,
+                 gravity=[0.0, 0.0, -0.05], lig=LIG_DISTINCT, lmp=LMP_DISTINCT, extra={"walls": walls})]
 
 
 def dumps(s):

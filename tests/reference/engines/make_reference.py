@@ -132,6 +132,35 @@ def spring_cmds(s):
     return L
 
 
+def wall_cmds(s, engine):
+    """One `fix wall/gran` per plane wall, acting on the free atoms, defined after gravity (post_force order: pair,
+    gravity, walls; docs/engines.md 7.6). LIGGGHTS: `primitive type 1 zplane Z0` (two-sided; the wall's material is
+    atom type 1's, the particles' own). LAMMPS: `zplane lo NULL` for a floor (side +1), `zplane NULL hi` for a
+    ceiling, with the pair's granular coefficients. `shear dim v`: the wall surface moves tangentially."""
+    L = []
+    for k, w in enumerate(s.get("walls") or []):
+        ax, pos, side = w["axis"], fnum(w["position"]), int(w["side"])
+        if ax not in ("x", "y", "z") or side not in (1, -1):
+            raise SystemExit("wall %d: axis must be x, y or z and side +1 or -1" % k)
+        shear = ""
+        if w.get("shear"):
+            nz = [(d, c) for d, c in zip("xyz", w["shear"]) if c != 0.0]
+            if len(nz) != 1 or nz[0][0] == ax:
+                raise SystemExit("wall %d: shear must have one non-zero component, tangential to the wall" % k)
+            shear = " shear %s %s" % (nz[0][0], fnum(nz[0][1]))
+        if engine == "liggghts":
+            L.append("fix wall%d free wall/gran model hooke/stiffness tangential history rolling_friction epsd2 "
+                     "primitive type 1 %splane %s%s" % (k + 1, ax, pos, shear))
+        else:
+            c = s["contact"]["lammps"]
+            gran = ("hooke %s %s tangential linear_history %s %s %s rolling sds %s %s %s twisting none "
+                    "damping mass_velocity" % tuple(fnum(c[q]) for q in
+                                                    ("kn", "damp", "kt", "xgammat", "mu", "kR", "gammaR", "muR")))
+            lohi = "%s NULL" % pos if side == 1 else "NULL %s" % pos
+            L.append("fix wall%d free wall/gran granular %s %splane %s%s" % (k + 1, gran, ax, lohi, shear))
+    return L
+
+
 def dump_cols(s):
     pos = "xu yu zu" if s["output"]["unwrapped"] else "x y z"
     cols = "id %s vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz" % pos
@@ -197,6 +226,7 @@ def write_input(s, engine, tdir):
             L += group_cmds(name, ids)
     L += spring_cmds(s)
     L += gravity_cmd(s, "free")
+    L += wall_cmds(s, engine)
     L.append("fix integr free nve/sphere")
     for name, ids, vel in groups:
         if vel is not None:

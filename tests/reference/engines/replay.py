@@ -87,6 +87,13 @@ class Sim:
         self.rebuilds = []
         self.g = s["external"].get("gravity")
         self.spring = s["external"].get("pair_spring")
+        # plane walls (fix wall/gran, docs/engines.md 7.6): per wall, the axis, position, surface velocity and
+        # each atom's wall history (tangential then rolling, zeroed at the first step without contact)
+        self.walls = []
+        for w in s.get("walls") or []:
+            self.walls.append({"axis": "xyz".index(w["axis"]), "pos": w["position"],
+                               "vwall": list(w["shear"]) if w.get("shear") else [0.0, 0.0, 0.0],
+                               "hist": [[0.0] * 6 for _ in P]})
         # per step (1..nsteps): contacts evaluated, of which at the Coulomb cap, at the rolling cap (--caps)
         self.caps = []
 
@@ -268,6 +275,163 @@ class Sim:
                     for k in range(3):
                         acc = self.g[k]                # |g| * (+-1), exact for an axis-aligned g
                         self.f[i][k] += self.m[i] * acc
+        # then the walls, in input order, on the free atoms
+        wall = self.wall_liggghts if self.engine == "liggghts" else self.wall_lammps
+        for w in self.walls:
+            for i in range(self.n):
+                if self.role[i] == "free":
+                    wall(i, w, not setup)
+
+    def wall_liggghts(self, i, w, update):
+        """fix wall/gran ... primitive type 1 zplane Z0: two-sided, gap |d| - R <= 0, r = R - overlap, en = d/r,
+        R_eff = R, m_eff = m; the surface model's wall rotation cr w / r drives epsd2 (docs/engines.md 7.6)."""
+        c, a, h = self.c, w["axis"], w["hist"][i]
+        radi = self.r[i]
+        dd = self.x[i][a] - w["pos"]
+        gap = (dd if dd > 0 else -dd) - radi
+        if not gap <= 0:
+            for k in range(6):
+                h[k] = 0.0
+            return
+        self.tally[0] += 1
+        deltan = -gap
+        r = radi - deltan
+        rinv = 1.0 / r
+        d = [0.0, 0.0, 0.0]
+        d[a] = dd
+        en = [d[0] * rinv, d[1] * rinv, d[2] * rinv]
+        meff = self.m[i]
+        vi, wi, vw = self.v[i], self.w[i], w["vwall"]
+        vr = [vi[k] - vw[k] for k in range(3)]
+        vn = vr[0] * en[0] + vr[1] * en[1] + vr[2] * en[2]
+        vt = [vr[k] - vn * en[k] for k in range(3)]
+        cr = radi - 0.5 * deltan
+        wr = [cr * wi[k] * rinv for k in range(3)]
+        vtr = [vt[0] - (d[2] * wr[1] - d[1] * wr[2]), vt[1] - (d[0] * wr[2] - d[2] * wr[0]),
+               vt[2] - (d[1] * wr[0] - d[0] * wr[1])]
+        Fn = -(meff * c["gamman"]) * vn + c["kn"] * deltan
+        dt, kt = self.dt, c["kt"]
+        if update:
+            for k in range(3):
+                h[k] += vtr[k] * dt
+            rsht = h[0] * en[0] + h[1] * en[1] + h[2] * en[2]
+            for k in range(3):
+                h[k] -= rsht * en[k]
+        shrmag = math.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2])
+        Ft = [-(kt * h[0]), -(kt * h[1]), -(kt * h[2])]
+        Ft_friction = c["mu"] * abs(Fn)
+        if kt * shrmag > Ft_friction:
+            self.tally[1] += 1
+            if shrmag != 0.0:
+                ratio = Ft_friction / (kt * shrmag)
+                Ft = [q * ratio for q in Ft]
+                if update:
+                    h[0], h[1], h[2] = -Ft[0] / kt, -Ft[1] / kt, -Ft[2] / kt
+            else:
+                Ft = [0.0, 0.0, 0.0]
+        else:
+            Ft = [Ft[k] - (meff * c["gammat"]) * vtr[k] for k in range(3)]
+        tor = [en[1] * Ft[2] - en[2] * Ft[1], en[2] * Ft[0] - en[0] * Ft[2], en[0] * Ft[1] - en[1] * Ft[0]]
+        # epsd2 with reff = R and the wall rotation wr (not omega)
+        wdot = wr[0] * en[0] + wr[1] * en[1] + wr[2] * en[2]
+        wt = [wr[k] - en[k] * wdot for k in range(3)]
+        s_ = dt * (kt * radi * radi)
+        rt = [h[3] + wt[0] * s_, h[4] + wt[1] * s_, h[5] + wt[2] * s_]
+        mag = math.sqrt(rt[0] * rt[0] + rt[1] * rt[1] + rt[2] * rt[2])
+        rmax = abs(Fn) * radi * c["mu_r"]
+        if mag > rmax:
+            self.tally[2] += 1
+            rt = [q * (rmax / mag) for q in rt]
+        if update:
+            h[3], h[4], h[5] = rt
+        for k in range(3):
+            self.f[i][k] += Fn * en[k] + Ft[k]
+            self.t[i][k] += -cr * tor[k] - rt[k]
+
+    def wall_lammps(self, i, w, update):
+        """fix wall/gran granular ... zplane lo hi: the nearer plane, dz^2 <= R^2, r = sqrt(dz^2), n = dz/r,
+        R_eff = R, m_eff = m, slip velocity and tangential torque with the full radius (docs/engines.md 7.6)."""
+        c, a, h = self.c, w["axis"], w["hist"][i]
+        radi = self.r[i]
+        dd = self.x[i][a] - w["pos"]
+        rsq = dd * dd
+        if not rsq <= radi * radi:
+            for k in range(6):
+                h[k] = 0.0
+            return
+        self.tally[0] += 1
+        r = math.sqrt(rsq)
+        rinv = 1.0 / r
+        n = [0.0, 0.0, 0.0]
+        n[a] = dd * rinv
+        vi, wi, vw = self.v[i], self.w[i], w["vwall"]
+        vr = [vi[k] - vw[k] for k in range(3)]
+        vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2]
+        meff = self.m[i]
+        delta = radi - r
+        pref = c["damp"] * meff
+        Fntot = c["kn"] * delta + -pref * vnnr
+        vt = [vr[k] - n[k] * vnnr for k in range(3)]
+        wr = [radi * wi[k] for k in range(3)]
+        vtr = [vt[0] - (n[2] * wr[1] - n[1] * wr[2]), vt[1] - (n[0] * wr[2] - n[2] * wr[0]),
+               vt[2] - (n[1] * wr[0] - n[0] * wr[1])]
+        Fscrit = c["mu"] * abs(Fntot)
+        kt, dampt, dt = c["kt"], c["xgammat"] * pref, self.dt
+        if update:
+            rsht = h[0] * n[0] + h[1] * n[1] + h[2] * n[2]
+            if abs(rsht) * kt > EPSILON_LMP * Fscrit:
+                shrmag = math.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2])
+                for k in range(3):
+                    h[k] -= rsht * n[k]
+                prj = math.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2])
+                sc = shrmag / prj if prj > 0 else 0.0
+                for k in range(3):
+                    h[k] *= sc
+            for k in range(3):
+                h[k] += vtr[k] * dt
+        fs = [-kt * h[k] - dampt * vtr[k] for k in range(3)]
+        fsm = math.sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2])
+        if fsm > Fscrit:
+            self.tally[1] += 1
+            if math.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]) != 0.0:
+                for k in range(3):
+                    h[k] = -1.0 / kt * (Fscrit * fs[k] / fsm + dampt * vtr[k])
+                fs = [q * (Fscrit / fsm) for q in fs]
+            else:
+                fs = [0.0, 0.0, 0.0]
+        rr = wi
+        vrl = [radi * (rr[1] * n[2] - rr[2] * n[1]), radi * (rr[2] * n[0] - rr[0] * n[2]),
+               radi * (rr[0] * n[1] - rr[1] * n[0])]
+        kR, gR = c["kR"], c["gammaR"]
+        Frcrit = c["muR"] * abs(Fntot)
+        if update:
+            rdn = h[3] * n[0] + h[4] * n[1] + h[5] * n[2]
+            if abs(rdn) * kR > EPSILON_LMP * Frcrit:
+                rmag = math.sqrt(h[3] * h[3] + h[4] * h[4] + h[5] * h[5])
+                for k in range(3):
+                    h[3 + k] -= rdn * n[k]
+                prj = math.sqrt(h[3] * h[3] + h[4] * h[4] + h[5] * h[5])
+                sc = rmag / prj if prj > 0 else 0.0
+                for k in range(3):
+                    h[3 + k] *= sc
+            for k in range(3):
+                h[3 + k] += vrl[k] * dt
+        fr = [-kR * h[3 + k] - gR * vrl[k] for k in range(3)]
+        frm = math.sqrt(fr[0] * fr[0] + fr[1] * fr[1] + fr[2] * fr[2])
+        if frm > Frcrit:
+            self.tally[2] += 1
+            if math.sqrt(h[3] * h[3] + h[4] * h[4] + h[5] * h[5]) != 0.0:
+                for k in range(3):
+                    h[3 + k] = -1.0 / kR * (Frcrit * fr[k] / frm + gR * vrl[k])
+                fr = [q * (Frcrit / frm) for q in fr]
+            else:
+                fr = [0.0, 0.0, 0.0]
+        tor = [n[1] * fs[2] - n[2] * fs[1], n[2] * fs[0] - n[0] * fs[2], n[0] * fs[1] - n[1] * fs[0]]
+        tr = [radi * (n[1] * fr[2] - n[2] * fr[1]), radi * (n[2] * fr[0] - n[0] * fr[2]),
+              radi * (n[0] * fr[1] - n[1] * fr[0])]
+        for k in range(3):
+            self.f[i][k] += n[k] * Fntot + fs[k]
+            self.t[i][k] += -radi * tor[k] + tr[k]
 
     def pair_liggghts(self, i, j, sh, update):
         c = self.c

@@ -50,11 +50,31 @@ struct epsd2 {
   template <bool Update = true>
   GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
                                           force_torque<Real>& out) noexcept {
+    apply_contact<Update, false>(c, s, cap, history, out);
+  }
+  /// The contact of a sphere (i) with a plane wall (dem::plane_wall, omega_j = 0): as apply(), but in LIGGGHTS'
+  /// convention the rolling rotation is the surface model's wall rotation omega_i (R - delta/2)/r (r = R - delta
+  /// there), not omega_i (docs/engines.md 7.6).
+  template <bool Update = true>
+  GELMECH_ALWAYS_INLINE static void apply_wall(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
+                                               force_torque<Real>& out) noexcept {
+    apply_contact<Update, true>(c, s, cap, history, out);
+  }
+
+ private:
+  template <bool Update, bool Wall>
+  GELMECH_ALWAYS_INLINE static void apply_contact(const coeffs& c, const pair_state<Real>& s, Real cap, Real* history,
+                                                  force_torque<Real>& out) noexcept {
     const Real l = lever(s);
     vec3<Real> m = Eigen::Map<const vec3<Real>>(history);
     if constexpr (Update || Convention::rolling_increment_at_setup) {
       const Real k_r = c.k_t * l * l;
-      const vec3<Real> w_roll = detail::tangent_part(vec3<Real>(s.omega_i - s.omega_j), s.n);  // no torsion
+      vec3<Real> w_rel = s.omega_i - s.omega_j;
+      if constexpr (Wall && Convention::wall_rolling_scaled_omega) {
+        const Real cr = s.radius_i - Real(0.5) * s.delta, rinv = Real(1) / s.r;
+        w_rel = (cr * s.omega_i) * rinv;
+      }
+      const vec3<Real> w_roll = detail::tangent_part(w_rel, s.n);  // no torsion
       if constexpr (Update && Convention::rolling_update == history_update::rotate_then_increment) {
         detail::rotate_into_plane(m, s.n);
       }
@@ -74,6 +94,7 @@ struct epsd2 {
     out.torque_j += m;
   }
 
+ public:
 #if GELMECH_HAS_LANES
   /// The lane form covers the objective (rotate-then-increment) conventions: the seed's.
   static constexpr bool lanes_supported = Convention::rolling_update == history_update::rotate_then_increment;

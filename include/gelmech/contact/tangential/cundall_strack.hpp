@@ -54,6 +54,20 @@ struct cundall_strack {
   template <bool Update = true>
   GELMECH_ALWAYS_INLINE static void apply(const coeffs& c, const pair_state<Real>& s, Real damp_t, Real cap,
                                           Real* history, force_torque<Real>& out) noexcept {
+    apply_contact<Update, false>(c, s, damp_t, cap, history, out);
+  }
+  /// The contact of a sphere (i) with a plane wall (dem::plane_wall): as apply(), with the convention's wall
+  /// lever for the torque (LAMMPS' fix wall/gran: the full radius R).
+  template <bool Update = true>
+  GELMECH_ALWAYS_INLINE static void apply_wall(const coeffs& c, const pair_state<Real>& s, Real damp_t, Real cap,
+                                               Real* history, force_torque<Real>& out) noexcept {
+    apply_contact<Update, true>(c, s, damp_t, cap, history, out);
+  }
+
+ private:
+  template <bool Update, bool Wall>
+  GELMECH_ALWAYS_INLINE static void apply_contact(const coeffs& c, const pair_state<Real>& s, Real damp_t, Real cap,
+                                                  Real* history, force_torque<Real>& out) noexcept {
     const vec3<Real> vt = slip_velocity(s);
     const Real f_crit = c.mu * cap;
     vec3<Real> h = Eigen::Map<const vec3<Real>>(history);
@@ -103,10 +117,15 @@ struct cundall_strack {
     }
     out.force += ft;
     const vec3<Real> tor = detail::cross3(s.n, ft);
-    out.torque_i -= (s.radius_i - Real(0.5) * s.delta) * tor;
+    if constexpr (Wall && Convention::wall_torque_full_radius) {
+      out.torque_i -= s.radius_i * tor;
+    } else {
+      out.torque_i -= (s.radius_i - Real(0.5) * s.delta) * tor;
+    }
     out.torque_j -= (s.radius_j - Real(0.5) * s.delta) * tor;
   }
 
+ public:
 #if GELMECH_HAS_LANES
   /// The lane form covers the objective conventions (rotate-then-increment, damping in the trial force, no engine
   /// quirks): the seed's. Laws in the engines' conventions use the scalar path.
