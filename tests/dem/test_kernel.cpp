@@ -299,3 +299,74 @@ TEST_CASE("dem::system: the pair loop's lane form gives bitwise the one-contact-
   }
 #endif
 }
+
+TEST_CASE("dem::system: LIGGGHTS' stale history survives separation and a checkpoint (contact_distance_factor 1)") {
+  // A sphere bounces on a frozen one (gravity, lateral velocity, spin, every coefficient distinct). With LIGGGHTS'
+  // default factor 1.0 the separated pair keeps its tangential and rolling history (docs/engines.md 4.31; the
+  // engine comparison is tests/engines rattle_cdf1 and cluster_cdf1): while apart it is still a contact record, and a
+  // run restored without that record differs from one restored with it. With the factor 1.05 (a "close" band the
+  // separating pair passes through) the history is zeroed and no record remains.
+  using lig_l = contact::liggghts_law<double>;
+  lig_l::params lp{};
+  lp.normal.k_n = 1.3;
+  lp.damping = {0.37, 0.23};
+  lp.tangential = {0.55, 0.31};
+  lp.rolling.mu_r = 0.17;
+  dem::particles<double> ps;
+  ps.add(1, {0.05, 0.02, 0.999}, 0.6, 1.5, dem::motion::free, 0, {0.02, 0.01, -0.06}, {0.1, -0.2, 0.15});
+  ps.add(2, {0, 0, 0}, 0.4, 0.6, dem::motion::frozen, 0, {0, 0, 0}, {0, 0, 0});
+  auto make = [&](const dem::particles<double>& p, double factor, int threads) {
+    dem::settings<double> st = gelmech_test::run_settings(0.02, 0.5, {0, 0, -0.05});
+    st.contact_distance_factor = factor;
+    st.threads = threads;
+    return std::make_unique<dem::system<lig_l>>(p, gelmech_test::open_box(20.0), lp, st);
+  };
+  auto touching = [](const auto& s) {
+    const auto& q = s.state();
+    const std::size_t a = s.index_of(1), b = s.index_of(2);
+    double r2 = 0;
+    for (int d = 0; d < 3; ++d) r2 += (q.x[3 * a + d] - q.x[3 * b + d]) * (q.x[3 * a + d] - q.x[3 * b + d]);
+    return r2 < 1.0;
+  };
+  auto stale = make(ps, 1.0, 1), banded = make(ps, 1.05, 1);
+  bool touched = false;
+  std::uint64_t apart_at = 0;
+  for (int k = 0; k < 400 && apart_at == 0; ++k) {
+    stale->step();
+    banded->step();
+    touched = touched || touching(*stale);
+    if (touched && !touching(*stale) && !touching(*banded)) apart_at = stale->step_count();
+  }
+  REQUIRE(apart_at > 0);  // it bounced off
+  for (int k = 0; k < 5; ++k) {  // a few steps into the flight
+    stale->step();
+    banded->step();
+  }
+  REQUIRE(!touching(*stale));
+  REQUIRE(stale->rebuilds() == 1);  // no rebuild since the contact (skin 0.5): the stale history is in the list
+  const auto records = stale->contact_records();
+  REQUIRE(records.size() == 1);
+  double h = 0;
+  for (double v : records[0].history) h = gelmech_test::nan_max(h, std::abs(v));
+  CHECK(h > 1e-4);                               // the springs were loaded when the contact opened
+  CHECK(banded->contact_records().empty());      // zeroed in the band
+  auto resumed = [&](const std::vector<decltype(stale)::element_type::contact_record>& r, int threads) {
+    auto s = make(stale->state(), 1.0, threads);
+    s->restore(stale->step_count(), r);
+    s->run(300);
+    std::vector<double> x(s->state().x.begin(), s->state().x.end());
+    return x;
+  };
+  const auto with = resumed(records, 1);
+  CHECK(resumed(records, 2) == with);
+  CHECK(!(resumed({}, 1) == with));  // the stale history matters at the next contact
+
+  // the factor is LIGGGHTS' only, and >= 1
+  dem::settings<double> st = gelmech_test::run_settings(0.02, 0.5, {0, 0, 0});
+  st.contact_distance_factor = 1.05;
+  CHECK_THROWS_WITH_AS(dem::system<seed_l>(ps, gelmech_test::open_box(20.0), seed_params, st),
+                       doctest::Contains("contact_distance_factor"), gelmech::invalid_argument);
+  st.contact_distance_factor = 0.9;
+  CHECK_THROWS_WITH_AS(dem::system<lig_l>(ps, gelmech_test::open_box(20.0), lp, st),
+                       doctest::Contains("contact_distance_factor"), gelmech::invalid_argument);
+}

@@ -154,6 +154,8 @@ deviation compare(const json& scene, const std::string& engine, const typename L
   st.dt = scene.at("dt");
   st.skin = scene.at("skin");
   if (!scene.at("external").at("gravity").is_null()) st.gravity = vec<double>(scene.at("external").at("gravity"));
+  if (engine == "liggghts")  // LIGGGHTS' history rule (docs/engines.md 4.31)
+    st.contact_distance_factor = scene.at("contact").at("liggghts").at("contact_distance_factor");
   dem::system<Law, Terms> sys(ps, box_of(scene), lp, st, std::move(terms));
   // the central pair spring of the sliding and rolling scenes: F_a = K (x_b - x_a), F_b = K (x_a - x_b)
   const json& spring = scene.at("external").at("pair_spring");
@@ -289,4 +291,12 @@ TEST_CASE("engines::cluster_distinct: two sizes, periodic x-y, walls, gravity, d
 // and a ceiling, two sizes, distinct coefficients; the engines' wall levers and rolling (docs/engines.md 7.6).
 TEST_CASE("engines::plane_walls: a sheared floor and a ceiling, two sizes, distinct coefficients") {
   check_scene("plane_walls");
+}
+// LIGGGHTS' history rule with its default contact_distance_factor 1.0: a separated pair keeps its stale history and
+// resumes it at the next contact (docs/engines.md 4.31); gelmech's liggghts mode with the same factor.
+TEST_CASE("engines::rattle_cdf1: a pair in and out of contact keeps its stale history (LIGGGHTS, factor 1.0)") {
+  check_scene("rattle_cdf1");
+}
+TEST_CASE("engines::cluster_cdf1: 68 atoms, stale histories through rebuilds and wraps (LIGGGHTS, factor 1.0)") {
+  check_scene("cluster_cdf1");
 }

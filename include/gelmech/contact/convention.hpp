@@ -47,6 +47,8 @@ struct seed_convention {
   static constexpr wall_contact wall = wall_contact::one_sided;
   static constexpr bool wall_torque_full_radius = false;
   static constexpr bool wall_rolling_scaled_omega = false;
+  /// A contact's history is zeroed when it opens (no stale history; see liggghts_convention).
+  static constexpr bool stale_history = false;
   static constexpr const char* name = "seed";
 };
 
@@ -79,6 +81,10 @@ struct liggghts_convention {
   static constexpr wall_contact wall = wall_contact::liggghts_primitive;
   static constexpr bool wall_torque_full_radius = false;
   static constexpr bool wall_rolling_scaled_omega = true;
+  /// LIGGGHTS' history rule (docs/engines.md 3.7, 4.31): an open pair's history is zeroed only while the pair is
+  /// within contact_distance_factor (R_i + R_j) (dem::settings); farther apart it keeps its old (stale) history,
+  /// which a re-contact resumes; a neighbour rebuild carries it only for pairs within that distance.
+  static constexpr bool stale_history = true;
   static constexpr const char* name = "liggghts";
 };
 
@@ -106,6 +112,7 @@ struct lammps_convention {
   static constexpr wall_contact wall = wall_contact::lammps_plane;
   static constexpr bool wall_torque_full_radius = true;
   static constexpr bool wall_rolling_scaled_omega = false;
+  static constexpr bool stale_history = false;
   static constexpr const char* name = "lammps";
 };
 

@@ -69,6 +69,10 @@ struct settings {
                               ///< the same results; false: one contact per call, e.g. to measure the difference)
   bool lane_dispatch = true;  ///< in baseline x86-64 builds, use 32-byte lanes (AVX2) on CPUs that have them
                               ///< (bitwise the same results; see system::lanes_in_use())
+  /// LIGGGHTS' `neigh_modify contact_distance_factor` (laws in its convention only; 1 = LIGGGHTS' default): an
+  /// open pair's history is zeroed while the pair is closer than this times R_i + R_j, kept (stale) beyond, and a
+  /// rebuild carries it for pairs within that distance (contact::liggghts_convention::stale_history).
+  Real contact_distance_factor = Real(1);
 };
 
 /// Post-force hook that does nothing (the default of step()).
@@ -99,6 +103,9 @@ class system {
   static constexpr std::size_t history_size = Law::history_size;
   /// LAMMPS mode: pairs through the periodic boundary evaluated from both sides (see lammps_convention).
   static constexpr bool two_sided = Law::convention::two_sided_periodic_pairs && (Law::history_size > 0);
+  /// LIGGGHTS mode: an open contact may keep its history (settings::contact_distance_factor). Such an entry has
+  /// active_ = 2 (1: in contact at the last evaluation, 0: no history).
+  static constexpr bool stale_history = Law::convention::stale_history && (Law::history_size > 0);
   /// Contacts evaluated per law call (the lane form, contact/lanes.hpp): GELMECH_CONTACT_LANES if defined, else
   /// one vector register of Reals, at most 32 bytes (SSE2: 2 doubles; AVX: 4; AVX-512 too: 8 lanes measured
   /// slower than 4 on the gel bench, docs/performance.md). Results do not depend on it.
@@ -111,7 +118,7 @@ class system {
   static constexpr int lane_width = static_cast<int>(16 / sizeof(Real));
 #endif
   /// Whether the kernel uses the law's lane form (every piece has one; not in LAMMPS' two-sided mode).
-  static constexpr bool uses_lanes = Law::lanes_supported && !two_sided && lane_width > 1;
+  static constexpr bool uses_lanes = Law::lanes_supported && !two_sided && !stale_history && lane_width > 1;
   /// The lane width of the AVX2 pair loop chosen at run time (GELMECH_LANE_DISPATCH), else lane_width.
   static constexpr int dispatch_lane_width = GELMECH_LANE_DISPATCH ? static_cast<int>(32 / sizeof(Real)) : lane_width;
 #else
@@ -139,6 +146,13 @@ class system {
     require_nonnegative(where, "skin", set_.skin);
     require_positive(where, "max_dt_fraction", set_.max_dt_fraction);
     for (int k = 0; k < 3; ++k) require_finite(where, "gravity", set_.gravity[k]);
+    if (!(set_.contact_distance_factor >= 1) || !std::isfinite(set_.contact_distance_factor))
+      throw_invalid_argument(where, "contact_distance_factor", set_.contact_distance_factor, "must be finite and >= 1");
+    if (!Law::convention::stale_history && set_.contact_distance_factor != 1)
+      throw_invalid_argument(where, "contact_distance_factor", set_.contact_distance_factor,
+                             (std::string("is LIGGGHTS' history rule; the law's convention (") + Law::convention::name +
+                              ") zeroes a contact's history when it opens: leave it at 1")
+                                 .c_str());
     check_ids();
     check_time_step();
     if (set_.threads < 0 || set_.threads > thread_limit)
@@ -358,8 +372,8 @@ class system {
     std::array<Real, two_sided ? history_size : 0> history_j{};
   };
 
-  /// The histories of all contacts open at the last force evaluation (with step_count() and state(), the whole
-  /// run state: the neighbour list is derived data).
+  /// The histories of all contacts open at the last force evaluation, and in LIGGGHTS' convention also the stale
+  /// ones (with step_count() and state(), the whole run state: the neighbour list is derived data).
   std::vector<contact_record> contact_records() const {
     std::vector<contact_record> out;
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -575,6 +589,7 @@ class system {
     old_index.reserve(old_ids_.size());
     for (std::size_t k = 0; k < old_ids_.size(); ++k) old_index.emplace(old_ids_[k], static_cast<std::uint32_t>(k));
     const std::size_t n = p_.size();
+    [[maybe_unused]] const view q = make_view();
     GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);
@@ -585,8 +600,14 @@ class system {
         const std::int64_t pj = p_.id[nl_.partner[e]];
         for (std::uint32_t oe = old_nl.offsets[oi]; oe < old_nl.offsets[oi + 1]; ++oe) {
           if (old_ids_[old_nl.partner[oe]] != pj) continue;
-          if (old_active_[oe]) {
-            active_[e] = 1;  // its partner-side buffer is refilled by the next force evaluation
+          bool carry = old_active_[oe] != 0;
+          if constexpr (stale_history) {
+            // LIGGGHTS: only for a pair within contact_distance_factor (R_i + R_j) at the build (docs 3.7)
+            const Real radsum = (q.rad[i] + q.rad[nl_.partner[e]]) * set_.contact_distance_factor;
+            carry = carry && pair_rsq(q, i, nl_.partner[e], nl_.shift[e]) < radsum * radsum;
+          }
+          if (carry) {
+            active_[e] = old_active_[oe];  // its partner-side buffer is refilled by the next force evaluation
             for (std::size_t h = 0; h < history_size; ++h)
               history_[e * history_size + h] = old_history_[oe * history_size + h];
             if constexpr (two_sided) {
@@ -755,7 +776,11 @@ class system {
         Real* hist = hist0 + std::size_t(e) * history_size;
         Real* jb = jbuf + 6 * std::size_t(t_pos[e]);  // scattered stores here, sequential loads in the gather
         if (!geometry(q, i, j, shift[e], e, s)) {
-          if (active[e]) open_contact<Update>(e);
+          if constexpr (stale_history) {
+            if (active[e]) separate<Update>(q, i, j, shift[e], e);
+          } else {
+            if (active[e]) open_contact<Update>(e);
+          }
           continue;
         }
         contact::force_torque<Real> out;
@@ -864,6 +889,37 @@ class system {
     Real* jb = jbuf_.data() + 6 * std::size_t(nl_.t_pos[e]);
     for (int d = 0; d < 6; ++d) jb[d] = 0;
     active_[e] = 0;
+  }
+
+  // LIGGGHTS' rule for entry e (in contact at the last evaluation, or holding a stale history) that does not touch
+  // now: its partner-side forces are reset; advancing steps zero its history while the pair is within
+  // contact_distance_factor (R_i + R_j) (surfacesClose; docs/engines.md 4.2, 4.31) and keep it beyond (stale).
+  template <bool Update>
+  void separate(const view& q, std::size_t i, std::size_t j, std::uint8_t shift, std::uint32_t e) noexcept {
+    if (active_[e] == 1) {
+      Real* jb = jbuf_.data() + 6 * std::size_t(nl_.t_pos[e]);
+      for (int d = 0; d < 6; ++d) jb[d] = 0;
+    }
+    if constexpr (Update) {
+      const Real radsum = q.rad[i] + q.rad[j], c = set_.contact_distance_factor;
+      if (pair_rsq(q, i, j, shift) < (c * c) * radsum * radsum) {
+        Real* hist = history_.data() + std::size_t(e) * history_size;
+        for (std::size_t h = 0; h < history_size; ++h) hist[h] = 0;
+        active_[e] = 0;
+        return;
+      }
+    }
+    active_[e] = 2;
+  }
+
+  Real pair_rsq(const view& q, std::size_t i, std::size_t j, std::uint8_t shift) const noexcept {
+    const Real* xi = q.x + 3 * i;
+    const Real* xj = q.x + 3 * j;
+    const auto& sh = shift_table_[shift];
+    const Real dx = xi[0] - (xj[0] + sh[0]);
+    const Real dy = xi[1] - (xj[1] + sh[1]);
+    const Real dz = xi[2] - (xj[2] + sh[2]);
+    return dx * dx + dy * dy + dz * dz;
   }
 
   void size_lane_scratch() {

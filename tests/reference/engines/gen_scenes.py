@@ -226,6 +226,15 @@ def scenes():
                      particle(2, (0.4995, 0.0, 0.0), w=(0.0, 0.0, -0.05))], lmp=lmp_p))
     out += distinct_scenes()
     out += wall_scenes()
+    out.append(stale_history_scene())
+    # the 68-atom cluster in LIGGGHTS with contact_distance_factor 1.0: stale histories through rebuilds, wraps
+    cl = json.loads(json.dumps(next(s for s in out if s["name"] == "cluster")))
+    cl["name"] = "cluster_cdf1"
+    cl["description"] = ("cluster in LIGGGHTS with contact_distance_factor 1.0 (its default): separated pairs keep "
+                         "their stale history through steps and lose it at a rebuild that finds them apart")
+    cl["engines"] = ["liggghts"]
+    cl["contact"] = {"liggghts": dict(LIG, contact_distance_factor=1.0)}
+    out.append(cl)
     return out
 
 
@@ -330,6 +339,26 @@ def wall_scenes():
             "coefficient distinct (the walls use the particles' own)")
     return [base("plane_walls", desc, 600, [-4.0, -4.0, -1.0], [4.0, 4.0, 4.0], [False, False, False], both, free,
                  gravity=[0.0, 0.0, -0.05], lig=LIG_DISTINCT, lmp=LMP_DISTINCT, extra={"walls": walls})]
+
+
+def stale_history_scene():
+    """LIGGGHTS with its default contact_distance_factor 1.0 (no "close" band): a big and a small sphere held
+    together by a central spring rattle in and out of contact while they slide and roll; each time they separate
+    the pair keeps its (stale) tangential and rolling history, and the next contact resumes it unless a neighbour
+    rebuild found them apart in between (docs/engines.md 3.7, 4.31). Every coefficient distinct."""
+    lo, hi, per = two_body_box()
+    big = dict(d=D_BIG, rho=RHO_BIG)
+    small = dict(d=D_SMALL, rho=RHO_SMALL)
+    spring = {"K": 0.02, "ids": [1, 2],
+              "note": "F_1 = K (x_2 - x_1), F_2 = -F_1: pulls the pair back after each separation"}
+    return base("rattle_cdf1", "a big (D = 1.2, rho = 1.7) and a small (D = 0.8, rho = 2.3) sphere overlapping by "
+                "0.01, separating at 0.07 with a tangential velocity and spins about all axes, held by a central "
+                "spring (K = 0.02): they bounce in and out of contact (damped) while sliding and rolling; LIGGGHTS "
+                "with contact_distance_factor 1.0 keeps each separated pair's history and resumes it at the next "
+                "contact", 1000, lo, hi, per, ["liggghts"],
+                [particle(1, (-0.5, 0.0, 0.0), v=(-0.03, 0.02, 0.0), w=(0.1, -0.2, 0.15), **big),
+                 particle(2, (0.49, 0.0, 0.0), v=(0.04, -0.03, 0.01), w=(-0.2, 0.1, 0.3), **small)],
+                spring=spring, lig=dict(LIG_DISTINCT, contact_distance_factor=1.0))
 
 
 def dumps(s):
