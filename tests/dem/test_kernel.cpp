@@ -370,3 +370,38 @@ TEST_CASE("dem::system: LIGGGHTS' stale history survives separation and a checkp
   CHECK_THROWS_WITH_AS(dem::system<lig_l>(ps, gelmech_test::open_box(20.0), lp, st),
                        doctest::Contains("contact_distance_factor"), gelmech::invalid_argument);
 }
+
+TEST_CASE("dem::system: forces between wall particles are computed when settings::wall_pairs says so") {
+  // Two overlapping frozen spheres (R 0.6 and 0.4, centres 0.9 apart: overlap 0.1) and a free one far away. The seed
+  // convention skips their pair (it moves nothing), the engines' conventions compute it (the engines dump it):
+  // k_n delta - F0 along the line of centres, equal and opposite.
+  dem::particles<double> ps;
+  ps.add(1, {0, 0, 0}, 0.6, 1.2, dem::motion::frozen, 0, {0, 0, 0}, {0, 0, 0});
+  ps.add(2, {0.9, 0, 0}, 0.4, 0.7, dem::motion::frozen, 0, {0, 0, 0}, {0, 0, 0});
+  ps.add(3, {5, 5, 5}, 0.5, 1.0, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
+  auto fx = [&](dem::wall_pairs mode) {
+    dem::settings<double> st = gelmech_test::run_settings(0.02, 0.2, {0, 0, 0});
+    st.wall_pairs = mode;
+    dem::system<seed_l> s(ps, gelmech_test::open_box(20.0), seed_params, st);
+    const auto& q = s.state();
+    return std::array<double, 2>{q.f[3 * s.index_of(1)], q.f[3 * s.index_of(2)]};
+  };
+  const double k_n = 1.0, F0 = 0.005, expected = k_n * (1.0 - 0.9) - F0;  // on 2, along +x (rounding of 1 - 0.9)
+  for (auto mode : {dem::wall_pairs::convention, dem::wall_pairs::skip}) {
+    const auto f = fx(mode);
+    CHECK(f[0] == 0.0);
+    CHECK(f[1] == 0.0);
+  }
+  const auto f = fx(dem::wall_pairs::compute);
+  CHECK(!(std::abs(f[1] - expected) > 1e-15));
+  CHECK(f[0] == -f[1]);
+  using lmp_l = contact::lammps_law<double>;
+  lmp_l::params lp{};
+  lp.normal.k_n = 1.3;
+  lp.damping = {0.37, 0.23};
+  lp.tangential = {0.55, 0.31};
+  lp.rolling = {0.83, 0.071, 0.17};
+  dem::system<lmp_l> e(ps, gelmech_test::open_box(20.0), lp, gelmech_test::run_settings(0.02, 0.2, {0, 0, 0}));
+  CHECK(e.computes_wall_pairs());
+  CHECK(!(std::abs(e.state().f[3 * e.index_of(2)] - 1.3 * (1.0 - 0.9)) > 1e-15));
+}

@@ -300,3 +300,8 @@ TEST_CASE("engines::rattle_cdf1: a pair in and out of contact keeps its stale hi
 TEST_CASE("engines::cluster_cdf1: 68 atoms, stale histories through rebuilds and wraps (LIGGGHTS, factor 1.0)") {
   check_scene("cluster_cdf1");
 }
+// Overlapping wall particles: the engines compute the frozen-frozen and prescribed-frozen pairs and report their
+// forces; the compatibility modes do too (dem::wall_pairs::convention).
+TEST_CASE("engines::wall_pairs: forces between overlapping frozen and prescribed wall particles") {
+  check_scene("wall_pairs");
+}

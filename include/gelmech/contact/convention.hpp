@@ -49,6 +49,8 @@ struct seed_convention {
   static constexpr bool wall_rolling_scaled_omega = false;
   /// A contact's history is zeroed when it opens (no stale history; see liggghts_convention).
   static constexpr bool stale_history = false;
+  /// Pairs of two wall particles (frozen or prescribed) are not evaluated: they move no particle.
+  static constexpr bool wall_pair_forces = false;
   static constexpr const char* name = "seed";
 };
 
@@ -85,6 +87,8 @@ struct liggghts_convention {
   /// within contact_distance_factor (R_i + R_j) (dem::settings); farther apart it keeps its old (stale) history,
   /// which a re-contact resumes; a neighbour rebuild carries it only for pairs within that distance.
   static constexpr bool stale_history = true;
+  /// The engines compute (and dump) the forces between wall particles too (dem::settings::wall_pairs).
+  static constexpr bool wall_pair_forces = true;
   static constexpr const char* name = "liggghts";
 };
 
@@ -113,6 +117,8 @@ struct lammps_convention {
   static constexpr bool wall_torque_full_radius = true;
   static constexpr bool wall_rolling_scaled_omega = false;
   static constexpr bool stale_history = false;
+  /// The engines compute (and dump) the forces between wall particles too (dem::settings::wall_pairs).
+  static constexpr bool wall_pair_forces = true;
   static constexpr const char* name = "lammps";
 };
 

@@ -37,9 +37,12 @@ class neighbor_list {
 
   std::size_t entries() const noexcept { return partner.size(); }
 
-  /// Builds the list for pairs closer than R_i + R_j + skin. Pairs of two non-free particles are skipped
-  /// (wall-wall forces never matter). Positions must already be wrapped into the periodic box.
-  void build(const particles<Real>& ps, const box<Real>& b, Real skin, int threads = 1, bool parallel = false) {
+  /// Builds the list for pairs closer than R_i + R_j + skin. Pairs of two non-free particles are skipped (they
+  /// move no particle) unless `wall_pairs` (the engines compute and report their forces). Positions must already
+  /// be wrapped into the periodic box.
+  void build(const particles<Real>& ps, const box<Real>& b, Real skin, int threads = 1, bool parallel = false,
+             bool wall_pairs = false) {
+    wall_pairs_ = wall_pairs;
     (void)threads;  // used by the OpenMP clauses only
     (void)parallel;
     const std::size_t n = ps.size();
@@ -94,6 +97,7 @@ class neighbor_list {
   std::array<Real, 3> origin_{}, inv_cell_{}, len_{};
   std::array<std::vector<int>, 3> stencil_;  // unique neighbouring cell offsets per axis
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, count_;
+  bool wall_pairs_ = false;
 
   void bin(const particles<Real>& ps, const box<Real>& b, Real cut) {
     const std::size_t n = ps.size();
@@ -193,7 +197,7 @@ class neighbor_list {
           for (std::uint32_t m = cell_start_[cell]; m < cell_start_[cell + 1]; ++m) {
             const std::uint32_t j = cell_members_[m];
             if (ps.id[j] <= idi) continue;  // half list oriented by id (also skips j == i)
-            if (!free_i && ps.mode[j] != motion::free) continue;
+            if (!free_i && !wall_pairs_ && ps.mode[j] != motion::free) continue;
             int s[3];
             Real rsq = 0;
             for (int d = 0; d < 3; ++d) {

@@ -50,6 +50,14 @@
 
 namespace gelmech::dem {
 
+/// Whether pairs of two wall particles (frozen or prescribed) are evaluated: they move no particle, but the
+/// engines compute them, so the forces reported on overlapping wall particles include them.
+enum class wall_pairs {
+  convention,  ///< as the law's convention says (contact::*_convention::wall_pair_forces: the engines' yes, seed no)
+  skip,        ///< never (the cheaper choice when wall particles' forces are not read individually)
+  compute,     ///< always
+};
+
 /// Run settings. Units: reduced (D, m, k_n) or any consistent system.
 /// The most OpenMP threads a system accepts (far above any node; a thread count beyond it is a mistake, and
 /// libgomp's per-thread stacks would exhaust memory long before).
@@ -73,6 +81,8 @@ struct settings {
   /// open pair's history is zeroed while the pair is closer than this times R_i + R_j, kept (stale) beyond, and a
   /// rebuild carries it for pairs within that distance (contact::liggghts_convention::stale_history).
   Real contact_distance_factor = Real(1);
+  /// Forces between two wall particles (frozen or prescribed): see dem::wall_pairs.
+  dem::wall_pairs wall_pairs = dem::wall_pairs::convention;
 };
 
 /// Post-force hook that does nothing (the default of step()).
@@ -259,6 +269,12 @@ class system {
       }
   }
 
+  /// Whether pairs of two wall particles are evaluated (settings::wall_pairs, resolved against the convention).
+  bool computes_wall_pairs() const noexcept {
+    return set_.wall_pairs == dem::wall_pairs::compute ||
+           (set_.wall_pairs == dem::wall_pairs::convention && Law::convention::wall_pair_forces);
+  }
+
   /// Forces the neighbour list to be rebuilt now (after moving particles by hand).
   void rebuild() {
     wrap_positions();
@@ -269,7 +285,7 @@ class system {
     history_j_.swap(old_history_j_);
     active_.swap(old_active_);
     nl_.builds = old_nl_.builds;
-    nl_.build(p_, box_, set_.skin, nt_, par_);
+    nl_.build(p_, box_, set_.skin, nt_, par_, computes_wall_pairs());
     const std::size_t e = nl_.entries();
     history_.assign(e * history_size, Real(0));
     if constexpr (two_sided) history_j_.assign(e * history_size, Real(0));

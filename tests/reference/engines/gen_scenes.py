@@ -235,7 +235,38 @@ def scenes():
     cl["engines"] = ["liggghts"]
     cl["contact"] = {"liggghts": dict(LIG, contact_distance_factor=1.0)}
     out.append(cl)
+    out.append(wall_pairs_scene())
     return out
+
+
+def wall_pairs_scene():
+    """Overlapping wall particles: a frozen 3x3 layer of big spheres (spacing 1.1 < D = 1.2: neighbours overlap by
+    0.1) and two small prescribed spheres ploughing through the gaps above it (overlapping the frozen ones, sliding
+    past them at 0.05), two free small spheres falling onto the layer. The engines compute the wall-wall pairs
+    (frozen-frozen at rest, prescribed-frozen sliding: history, caps) and dump their forces; every coefficient
+    distinct."""
+    both = ["liggghts", "lammps"]
+    big = dict(d=D_BIG, rho=RHO_BIG)
+    small = dict(d=D_SMALL, rho=RHO_SMALL)
+    ps = []
+    pid = 1
+    ps.append(particle(pid, (0.05, 0.5, 1.05), v=(0.02, -0.01, -0.03), w=(0.1, 0.2, -0.1), **small))
+    pid += 1
+    ps.append(particle(pid, (-0.6, -0.6, 1.15), v=(-0.01, 0.03, 0.0), w=(-0.2, 0.0, 0.3), **small))
+    pid += 1
+    for iy in range(3):
+        for ix in range(3):
+            ps.append(particle(pid, (-1.1 + 1.1 * ix, -1.1 + 1.1 * iy, 0.0), role="frozen", **big))
+            pid += 1
+    ps.append(particle(pid, (-1.6, -0.55, 0.7), role="moving", move=(0.05, 0.0, 0.0), **small))
+    pid += 1
+    ps.append(particle(pid, (1.0, 0.55, 0.72), role="moving", move=(-0.04, 0.01, 0.0), **small))
+    desc = ("frozen 3x3 layer of big spheres (D = 1.2, rho = 1.7) at spacing 1.1 (neighbours overlap by 0.1), two small "
+            "prescribed spheres (D = 0.8, rho = 2.3) sliding through the gaps above it at 0.05 and 0.041 (overlapping "
+            "the frozen ones: wall-wall contacts with history and caps), two free small spheres falling onto the layer, "
+            "gravity 0.05; the engines compute and dump the forces between wall particles; every coefficient distinct")
+    return base("wall_pairs", desc, 400, [-4.0, -4.0, -2.0], [4.0, 4.0, 4.0], [False, False, False], both, ps,
+                gravity=[0.0, 0.0, -0.05], lig=LIG_DISTINCT, lmp=LMP_DISTINCT)
 
 
 def distinct_scenes():
