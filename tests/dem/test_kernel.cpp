@@ -405,3 +405,27 @@ TEST_CASE("dem::system: forces between wall particles are computed when settings
   CHECK(e.computes_wall_pairs());
   CHECK(!(std::abs(e.state().f[3 * e.index_of(2)] - 1.3 * (1.0 - 0.9)) > 1e-15));
 }
+
+TEST_CASE("dem::system: LAMMPS' pair-table attraction is refused for spheres of several sizes") {
+  // The table attracts every pair closer than its cutoff (1 here), touching or not: two spheres of radii 0.4 would
+  // attract 0.2 apart, two of 0.6 not at all while overlapping by 0.1. contact::lammps_law attracts the pairs in
+  // contact, which is LAMMPS only for radius cutoff/2: other radii are refused with the reason; F0 = 0 passes.
+  using lmp_l = contact::lammps_law<double>;
+  lmp_l::params lp{};
+  lp.normal.k_n = 1.3;
+  lp.cohesion.F0 = 0.005;
+  lp.damping = {0.37, 0.23};
+  lp.tangential = {0.55, 0.31};
+  lp.rolling = {0.83, 0.071, 0.17};
+  dem::particles<double> two_sizes, equal;
+  two_sizes.add(1, {0, 0, 0}, 0.4, 0.6, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
+  two_sizes.add(2, {3, 0, 0}, 0.6, 1.4, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
+  equal.add(1, {0, 0, 0}, 0.5, 1.0, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
+  equal.add(2, {3, 0, 0}, 0.5, 1.0, dem::motion::free, 0, {0, 0, 0}, {0, 0, 0});
+  const auto st = gelmech_test::run_settings(0.02, 0.2, {0, 0, 0});
+  CHECK_THROWS_WITH_AS(dem::system<lmp_l>(two_sizes, gelmech_test::open_box(20.0), lp, st),
+                       doctest::Contains("radii here range from 0.4 to 0.6"), gelmech::invalid_argument);
+  CHECK_NOTHROW(dem::system<lmp_l>(equal, gelmech_test::open_box(20.0), lp, st));
+  lp.cohesion.F0 = 0;
+  CHECK_NOTHROW(dem::system<lmp_l>(two_sizes, gelmech_test::open_box(20.0), lp, st));
+}

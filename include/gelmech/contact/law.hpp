@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 #include "gelmech/contact/cohesion/none.hpp"
 #include "gelmech/contact/convention.hpp"
@@ -35,6 +36,13 @@ template <class Piece, class = void>
 struct piece_has_wall_form : std::false_type {};
 template <class Piece>
 struct piece_has_wall_form<Piece, std::void_t<decltype(&Piece::template apply_wall<true>)>> : std::true_type {};
+/// Whether a piece checks the radii a scene uses (check_radii(coeffs, r_min, r_max); lammps_table does).
+template <class Piece, class Coeffs, class Real, class = void>
+struct piece_checks_radii : std::false_type {};
+template <class Piece, class Coeffs, class Real>
+struct piece_checks_radii<Piece, Coeffs, Real,
+                          std::void_t<decltype(Piece::check_radii(std::declval<const Coeffs&>(), Real(), Real()))>>
+    : std::true_type {};
 template <class A, class B>
 inline constexpr bool conventions_agree =
     std::is_void_v<A> || std::is_void_v<B> || std::is_same_v<A, B>;
@@ -89,6 +97,13 @@ struct law {
              Tangential::mix(p.tangential), {}};
     c.rolling = Rolling::mix(p.rolling, tangential_stiffness(c));
     return c;
+  }
+
+  /// Refuses (gelmech::invalid_argument) a scene whose sphere radii, from r_min to r_max, a piece cannot model as
+  /// the engine it copies does (LAMMPS' pair table with several radii); a no-op for every other law.
+  static void check_radii(const coeffs& c, real r_min, real r_max) {
+    if constexpr (detail::piece_checks_radii<Cohesion, typename Cohesion::coeffs, real>::value)
+      Cohesion::check_radii(c.cohesion, r_min, r_max);
   }
 
   /// Tangent normal stiffness dF_n^e/d delta at overlap delta [force/length] (the normal piece's answer).

@@ -164,6 +164,10 @@ class system {
                               ") zeroes a contact's history when it opens: leave it at 1")
                                  .c_str());
     check_ids();
+    if (p_.size() > 0) {
+      const auto [lo, hi] = std::minmax_element(p_.radius.begin(), p_.radius.end());
+      Law::check_radii(coeffs_, *lo, *hi);
+    }
     check_time_step();
     if (set_.threads < 0 || set_.threads > thread_limit)
       throw_invalid_argument(where, "threads", set_.threads,

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
@@ -24,7 +25,7 @@ struct lammps_table {
     int tablength = 2001;    ///< `pair_style table linear <tablength>` = N of the table
   };
   struct coeffs {
-    Real F0, innersq, delta, invdelta;
+    Real F0, innersq, delta, invdelta, cutoff;
   };
   static constexpr bool lanes_supported = false;  // scalar only: an engine-comparison piece, not a production law
   static coeffs mix(const params& p) {
@@ -38,7 +39,25 @@ struct lammps_table {
     c.innersq = p.r_lo * p.r_lo;
     c.delta = (p.cutoff * p.cutoff - c.innersq) / Real(p.tablength - 1);
     c.invdelta = Real(1) / c.delta;
+    c.cutoff = p.cutoff;
     return c;
+  }
+  /// LAMMPS' table attracts every pair closer than its cutoff, touching or not; this piece acts on pairs in
+  /// contact. The two agree only when every pair touches at the cutoff, i.e. every sphere has radius cutoff/2
+  /// (relative 1e-12): for other radii (r_min, r_max: the scene's extremes) it throws gelmech::invalid_argument
+  /// instead of computing something LAMMPS does not (F0 = 0: no check). Called by dem::system at construction.
+  static void check_radii(const coeffs& c, Real r_min, Real r_max) {
+    if (c.F0 == 0) return;  // no attraction: nothing to disagree on
+    const Real tol = Real(1e-12) * c.cutoff;
+    if (std::abs(2 * r_min - c.cutoff) <= tol && std::abs(2 * r_max - c.cutoff) <= tol) return;
+    throw_invalid_argument(
+        "gelmech::contact::cohesion::lammps_table", "cutoff", c.cutoff,
+        ("is LAMMPS' pair-table cutoff: the table attracts every pair closer than it, touching or not, and no pair "
+         "beyond it, while this piece attracts the pairs in contact; they agree only if every sphere has radius "
+         "cutoff/2, but the radii here range from " +
+         gelmech::detail::format_value(r_min) + " to " + gelmech::detail::format_value(r_max) +
+         ": use cohesion::constant (the seed's attraction while touching) for spheres of several sizes")
+            .c_str());
   }
   /// The table value f_i = -F0 / sqrt(rsq_i), rsq_i = innersq + i delta (pair_table.cpp: compute_table).
   static Real node(const coeffs& c, int i) noexcept {
