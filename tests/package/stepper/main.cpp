@@ -1,7 +1,8 @@
 // A downstream program that steps dem::system with the seed law (lane form, and the run-time AVX2 lanes where the
-// CPU has them), LIGGGHTS' law and LAMMPS' law on a small gel scene with two radii, two masses, walls and Brownian
-// noise, and prints one FNV-1a hash of the final state per law. The build-type test builds it as Debug,
-// RelWithDebInfo, Release and without a build type and requires that every build runs and prints the same hashes.
+// CPU has them), LIGGGHTS' law and LAMMPS' law on a small gel scene with two radii (one for LAMMPS' law: its table
+// attraction), two masses, walls and Brownian noise, and prints one FNV-1a hash of the final state per law. The
+// build-type test builds it as Debug, RelWithDebInfo, Release and without a build type and requires that every
+// build runs and prints the same hashes.
 #include <gelmech/contact.hpp>
 #include <gelmech/dem.hpp>
 
@@ -18,7 +19,7 @@ using namespace gelmech;
 
 // 260 free spheres of diameters 0.9 and 1.1 (masses 0.729 and 1.331) at random between two frozen wall layers in a
 // periodic 7 x 7 box (phi ~ 0.29 between the walls), dense enough that contacts form within the run.
-dem::particles<double> scene() {
+dem::particles<double> scene(bool one_size = false) {
   const double L = 7, H = 12;
   dem::particles<double> ps;
   std::mt19937_64 rng(42);
@@ -26,7 +27,7 @@ dem::particles<double> scene() {
   std::int64_t id = 1;
   std::vector<std::array<double, 4>> placed;
   while (placed.size() < 260) {
-    const double r = placed.size() % 2 ? 0.55 : 0.45;
+    const double r = one_size ? 0.5 : placed.size() % 2 ? 0.55 : 0.45;
     const std::array<double, 4> x{u(rng) * L, u(rng) * L, 1.1 + u(rng) * (H - 2.2), r};
     bool ok = true;
     for (const auto& y : placed) {
@@ -102,7 +103,8 @@ int main() {
     s.run(600);
     std::printf("liggghts %016llx contacts %zu\n", static_cast<unsigned long long>(state_hash(s.state())), contacts(s));
   }
-  {  // LAMMPS' pair granular (hooke, linear_history, sds rolling) with its constant attraction
+  {  // LAMMPS' pair granular (hooke, linear_history, sds rolling) with its constant attraction, on spheres of one
+     // size: the pair table's attraction is LAMMPS' only when every pair touches at its cutoff (law::check_radii)
     using L = contact::lammps_law<double>;
     L::params p{};
     p.normal.k_n = 1.0;
@@ -114,7 +116,7 @@ int main() {
     p.rolling.k_R = 0.21;
     p.rolling.gamma_R = 0.05;
     p.rolling.mu_R = 0.29;
-    dem::system<L> s(scene(), box(), p, st);
+    dem::system<L> s(scene(true), box(), p, st);
     s.run(600);
     std::printf("lammps %016llx contacts %zu\n", static_cast<unsigned long long>(state_hash(s.state())), contacts(s));
   }
