@@ -9,6 +9,7 @@
 #include "gelmech/contact/damping/none.hpp"
 #include "gelmech/contact/damping/viscous.hpp"
 #include "gelmech/contact/law.hpp"
+#include "gelmech/contact/normal/hertz.hpp"
 #include "gelmech/contact/normal/hooke.hpp"
 #include "gelmech/contact/rolling/epsd2.hpp"
 #include "gelmech/contact/rolling/none.hpp"
@@ -38,5 +39,10 @@ using liggghts_law = law<normal::hooke<Real>, cohesion::none<Real>, damping::vis
 template <class Real>
 using lammps_law = law<normal::hooke<Real>, cohesion::lammps_table<Real>, damping::viscous<Real>,
                        tangential::cundall_strack<Real, lammps_convention>, rolling::sds<Real, lammps_convention>>;
+
+/// LAMMPS `pair granular hertz k_n damp ...` (otherwise lammps_law): F = k_n sqrt(R_eff delta) delta.
+template <class Real>
+using lammps_hertz_law = law<normal::hertz<Real>, cohesion::lammps_table<Real>, damping::viscous<Real>,
+                             tangential::cundall_strack<Real, lammps_convention>, rolling::sds<Real, lammps_convention>>;
 
 }  // namespace gelmech::contact

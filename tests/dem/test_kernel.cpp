@@ -429,3 +429,39 @@ TEST_CASE("dem::system: LAMMPS' pair-table attraction is refused for spheres of 
   lp.cohesion.F0 = 0;
   CHECK_NOTHROW(dem::system<lmp_l>(two_sizes, gelmech_test::open_box(20.0), lp, st));
 }
+
+TEST_CASE("dem::system: a Hertz collision has the analytic maximum overlap and duration") {
+  // Two equal spheres (R 0.5, m 1.3: R_eff = 0.25, m_eff = 0.65) meet head-on at v = 0.2 through F = k sqrt(R_eff d) d
+  // alone (no damping, no friction). Energy: m_eff v^2/2 = 2/5 k sqrt(R_eff) d_max^(5/2); duration
+  // t_c = 2 (2/5) B(2/5, 1/2) d_max / v = 2.9432... d_max / v (the quarter period integral of 1/sqrt(1 - x^(5/2))).
+  using hertz_l = contact::law<contact::normal::hertz<double>>;
+  const double k = 2.9, R = 0.5, m = 1.3, v = 0.2, R_eff = R / 2, m_eff = m / 2;
+  const double d_max = std::pow(5 * m_eff * v * v / (4 * k * std::sqrt(R_eff)), 0.4);
+  const double t_c = 2 * 0.4 * std::tgamma(0.4) * std::sqrt(M_PI) / std::tgamma(0.9) * d_max / v;
+  dem::particles<double> ps;
+  ps.add(1, {-0.55, 0, 0}, R, m, dem::motion::free, 0, {v / 2, 0, 0}, {0, 0, 0});
+  ps.add(2, {0.55, 0, 0}, R, m, dem::motion::free, 0, {-v / 2, 0, 0}, {0, 0, 0});
+  const double dt = t_c / 2000;
+  dem::settings<double> st = gelmech_test::run_settings(dt, 0.1, {0, 0, 0});
+  // the guard linearises Hertz at an overlap: 0 (zero stiffness) is refused, naming it
+  CHECK_THROWS_WITH_AS(dem::system<hertz_l>(ps, gelmech_test::open_box(20.0), {{k}}, st),
+                       doctest::Contains("overlap"), gelmech::invalid_argument);
+  st.time_step_overlap = d_max;
+  dem::system<hertz_l> s(ps, gelmech_test::open_box(20.0), {{k}}, st);
+  double seen_max = 0;
+  std::size_t contact_steps = 0;
+  for (int n = 0; n < 6000; ++n) {
+    s.step();
+    const auto& q = s.state();
+    const double gap = std::abs(q.x[3 * s.index_of(2)] - q.x[3 * s.index_of(1)]) - 2 * R;
+    if (gap < 0) ++contact_steps;
+    seen_max = gelmech_test::nan_max(seen_max, -gap);
+  }
+  // Verlet's error in the turning point is O(dt^2) of d_max: 2000 steps per contact give ~1e-7; 1e-5 is margin
+  CHECK(!(std::abs(seen_max - d_max) > 1e-5 * d_max));
+  // the duration counted in whole steps: within one step
+  CHECK(!(std::abs(double(contact_steps) * dt - t_c) > 1.5 * dt));
+  // elastic: the spheres leave at the speed they came (Verlet is time-reversible; 1e-9 relative)
+  const auto& q = s.state();
+  CHECK(!(std::abs(q.v[3 * s.index_of(2)] - v / 2) > 1e-9 * v));
+}

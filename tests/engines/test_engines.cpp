@@ -93,8 +93,9 @@ contact::liggghts_law<double>::params liggghts_params(const json& c) {
   return p;
 }
 
-contact::lammps_law<double>::params lammps_params(const json& c) {
-  contact::lammps_law<double>::params p{};
+template <class Law = contact::lammps_law<double>>
+typename Law::params lammps_params(const json& c) {
+  typename Law::params p{};
   p.normal.k_n = c.at("kn");
   p.cohesion.F0 = c.at("F0");
   if (c.contains("table")) {
@@ -154,6 +155,7 @@ deviation compare(const json& scene, const std::string& engine, const typename L
   st.dt = scene.at("dt");
   st.skin = scene.at("skin");
   if (!scene.at("external").at("gravity").is_null()) st.gravity = vec<double>(scene.at("external").at("gravity"));
+  if constexpr (Law::sized_normal) st.time_step_overlap = 0.1;  // Hertz: the guard's stiffness at a large overlap
   if (engine == "liggghts")  // LIGGGHTS' history rule (docs/engines.md 4.31)
     st.contact_distance_factor = scene.at("contact").at("liggghts").at("contact_distance_factor");
   dem::system<Law, Terms> sys(ps, box_of(scene), lp, st, std::move(terms));
@@ -253,6 +255,9 @@ void check_scene(const std::string& name) {
     deviation d;
     if (engine == "liggghts") {
       d = compare_scene<contact::liggghts_law<double>>(scene, engine, liggghts_params(scene.at("contact").at(engine)));
+    } else if (scene.at("contact").at(engine).value("normal", std::string("hooke")) == "hertz") {
+      using hertz_l = contact::lammps_hertz_law<double>;
+      d = compare_scene<hertz_l>(scene, engine, lammps_params<hertz_l>(scene.at("contact").at(engine)));
     } else {
       d = compare_scene<contact::lammps_law<double>>(scene, engine, lammps_params(scene.at("contact").at(engine)));
     }
@@ -304,4 +309,9 @@ TEST_CASE("engines::cluster_cdf1: 68 atoms, stale histories through rebuilds and
 // forces; the compatibility modes do too (dem::wall_pairs::convention).
 TEST_CASE("engines::wall_pairs: forces between overlapping frozen and prescribed wall particles") {
   check_scene("wall_pairs");
+}
+// Hertz (LAMMPS pair granular hertz kn damp): the normal piece written against the slot contract (docs/extending.md).
+TEST_CASE("engines::oblique_hertz: big and small sphere, Hertz normal force (LAMMPS)") { check_scene("oblique_hertz"); }
+TEST_CASE("engines::cluster_hertz: two sizes, periodic x-y, walls, Hertz normal force (LAMMPS)") {
+  check_scene("cluster_hertz");
 }

@@ -106,8 +106,22 @@ struct law {
       Cohesion::check_radii(c.cohesion, r_min, r_max);
   }
 
-  /// Tangent normal stiffness dF_n^e/d delta at overlap delta [force/length] (the normal piece's answer).
-  static real normal_stiffness(const coeffs& c, real delta) noexcept { return Normal::stiffness(c.normal, delta); }
+  /// Whether the normal force depends on the contact's size (R_eff) as well as its overlap (Hertz).
+  static constexpr bool sized_normal = slots::detail::has_sized_stiffness<real, Normal>::value;
+  /// Tangent normal stiffness dF_n^e/d delta at overlap delta of a contact with effective radius r_eff
+  /// [force/length] (the normal piece's answer; a Hookean piece ignores r_eff).
+  static real normal_stiffness(const coeffs& c, real delta, real r_eff) noexcept {
+    if constexpr (sized_normal) {
+      return Normal::stiffness(c.normal, delta, r_eff);
+    } else {
+      return Normal::stiffness(c.normal, delta);
+    }
+  }
+  /// The same for a normal piece that does not depend on the contact's size (a Hookean one).
+  static real normal_stiffness(const coeffs& c, real delta) noexcept {
+    static_assert(!sized_normal, "gelmech::contact::law::normal_stiffness: this normal piece needs r_eff as well");
+    return Normal::stiffness(c.normal, delta);
+  }
   /// Stiffness of the tangential spring [force/length]; 0 for a frictionless law.
   static real tangential_stiffness(const coeffs& c) noexcept {
     if constexpr (Tangential::present) {
@@ -161,7 +175,11 @@ struct law {
   };
   static energies energy(const coeffs& c, const pair_state<real>& s, const real* history) noexcept {
     energies e;
-    e.normal = Normal::energy(c.normal, s.delta);
+    if constexpr (slots::detail::has_sized_energy<real, Normal>::value) {
+      e.normal = Normal::energy(c.normal, s.delta, s.r_eff);
+    } else {
+      e.normal = Normal::energy(c.normal, s.delta);
+    }
     if constexpr (Cohesion::present) e.cohesion = Cohesion::energy(c.cohesion, s.delta);
     if constexpr (Tangential::present) e.tangential = Tangential::energy(c.tangential, history + tangential_offset);
     if constexpr (Rolling::present) e.rolling = Rolling::energy(c.rolling, s, history + rolling_offset);

@@ -11,6 +11,8 @@
 // and per slot:
 //   normal:     coeffs mix(const params&);  void apply(c, s, out);  Real energy(c, Real delta);
 //               Real stiffness(c, Real delta)   tangent stiffness dF_n/d delta at overlap delta [force/length]
+//               (a piece whose force depends on the contact's size, e.g. Hertz, has energy(c, delta, r_eff) and
+//               stiffness(c, delta, r_eff) instead)
 //   cohesion:   coeffs mix(const params&);  void apply(c, s, out);  Real energy(c, Real delta) (when present)
 //   damping:    coeffs mix(const params&);  void apply(c, s, out);  Real tangential(c, s) (gamma_t m_eff, handed to
 //               the tangential piece);  damping_rates<Real> rates(c) (when present) [1/t]
@@ -111,6 +113,24 @@ struct has_overlap_stiffness<Real, P,
                                  decltype(P::stiffness(std::declval<const typename P::coeffs&>(), std::declval<Real>())),
                                  Real>>> : std::true_type {};
 
+// A normal piece whose force depends on the contact's size as well (Hertz: R_eff) answers with (delta, r_eff).
+template <class Real, class P, class = void>
+struct has_sized_energy : std::false_type {};
+template <class Real, class P>
+struct has_sized_energy<Real, P,
+                        std::enable_if_t<std::is_convertible_v<
+                            decltype(P::energy(std::declval<const typename P::coeffs&>(), std::declval<Real>(),
+                                               std::declval<Real>())),
+                            Real>>> : std::true_type {};
+template <class Real, class P, class = void>
+struct has_sized_stiffness : std::false_type {};
+template <class Real, class P>
+struct has_sized_stiffness<Real, P,
+                           std::enable_if_t<std::is_convertible_v<
+                               decltype(P::stiffness(std::declval<const typename P::coeffs&>(), std::declval<Real>(),
+                                                     std::declval<Real>())),
+                               Real>>> : std::true_type {};
+
 template <class Real, class P, class = void>
 struct has_damping_queries : std::false_type {};
 template <class Real, class P>
@@ -190,11 +210,15 @@ struct check_normal : check_common<P> {
   static_assert(!detail::has_basics<P>::value || detail::has_plain_apply<Real, P>::value,
                 "gelmech::contact::law: the normal piece lacks `static void apply(const coeffs&, const "
                 "pair_state<Real>&, force_torque<Real>&)`");
-  static_assert(!detail::has_basics<P>::value || detail::has_overlap_energy<Real, P>::value,
-                "gelmech::contact::law: the normal piece lacks `static Real energy(const coeffs&, Real delta)`");
-  static_assert(!detail::has_basics<P>::value || detail::has_overlap_stiffness<Real, P>::value,
-                "gelmech::contact::law: the normal piece lacks `static Real stiffness(const coeffs&, Real delta)` "
-                "(the tangent stiffness the critical time step needs)");
+  static_assert(!detail::has_basics<P>::value || detail::has_overlap_energy<Real, P>::value ||
+                    detail::has_sized_energy<Real, P>::value,
+                "gelmech::contact::law: the normal piece lacks `static Real energy(const coeffs&, Real delta)` (or "
+                "`energy(const coeffs&, Real delta, Real r_eff)`)");
+  static_assert(!detail::has_basics<P>::value || detail::has_overlap_stiffness<Real, P>::value ||
+                    detail::has_sized_stiffness<Real, P>::value,
+                "gelmech::contact::law: the normal piece lacks `static Real stiffness(const coeffs&, Real delta)` (or "
+                "`stiffness(const coeffs&, Real delta, Real r_eff)`: the tangent stiffness the critical time step "
+                "needs)");
   static_assert(!detail::has_basics<P>::value || detail::present_v<P>(),
                 "gelmech::contact::law: the normal piece must be present (it decides what a contact is)");
 };

@@ -66,7 +66,7 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
   Row gn = Row::Zero();
   gn(2) = -1;
   gn(8) = 1;
-  pm.Kn = Law::normal_stiffness(c, overlap) * gn.transpose() * gn;
+  pm.Kn = Law::normal_stiffness(c, overlap, a.radius * b.radius / (a.radius + b.radius)) * gn.transpose() * gn;
   const damping_rates<Real> gamma = Law::damping(c);
   const Real k_t = Law::tangential_stiffness(c);
   pm.C = gamma.normal * m_eff * gn.transpose() * gn;
@@ -116,15 +116,17 @@ time_step_limit<typename Law::real> critical_time_step(const typename Law::coeff
   if (species.empty()) throw invalid_argument(std::string(where) + ": species is empty");
   require_positive(where, "safety", safety);
   require_nonnegative(where, "overlap", overlap);
-  const Real k_n = Law::normal_stiffness(c, overlap);
-  if (!(k_n > Real(0)))
-    throw_invalid_argument(where, "overlap", overlap,
-                           ("gives the normal stiffness " + std::to_string(double(k_n)) +
-                            ", which must be > 0: give the largest overlap the scene reaches")
-                               .c_str());
   for (const auto& sp : species) {
     require_positive(where, "radius", sp.radius);
     require_positive(where, "mass", sp.mass);
+  }
+  for (const auto& sp : species) {
+    const Real k_n = Law::normal_stiffness(c, overlap, sp.radius / 2);  // R_eff of two such spheres
+    if (!(k_n > Real(0)))
+      throw_invalid_argument(where, "overlap", overlap,
+                             ("gives the normal stiffness " + std::to_string(double(k_n)) +
+                              ", which must be > 0: give the largest overlap the scene reaches")
+                                 .c_str());
   }
   // Eigen's generalized solver works in double or long double; float pairs are analysed in double.
   using Work = std::conditional_t<std::is_same_v<Real, float>, double, Real>;

@@ -81,6 +81,9 @@ struct settings {
   /// open pair's history is zeroed while the pair is closer than this times R_i + R_j, kept (stale) beyond, and a
   /// rebuild carries it for pairs within that distance (contact::liggghts_convention::stale_history).
   Real contact_distance_factor = Real(1);
+  /// The overlap at which the time-step guard linearises the normal force [D]: any for a Hookean law; for a
+  /// stiffening one (Hertz) the largest overlap the scene reaches (0 there is refused: zero stiffness).
+  Real time_step_overlap = Real(0);
   /// Forces between two wall particles (frozen or prescribed): see dem::wall_pairs.
   dem::wall_pairs wall_pairs = dem::wall_pairs::convention;
 };
@@ -258,7 +261,7 @@ class system {
 
   /// The critical time step of this law for these particles.
   contact::time_step_limit<Real> time_step_limit() const {
-    return contact::critical_time_step<Law>(coeffs_, species());
+    return contact::critical_time_step<Law>(coeffs_, species(), Real(0.25), set_.time_step_overlap);
   }
 
   /// Sets the velocity of all prescribed particles of a group (e.g. stop or reverse a wall).

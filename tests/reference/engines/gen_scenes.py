@@ -236,6 +236,22 @@ def scenes():
     cl["contact"] = {"liggghts": dict(LIG, contact_distance_factor=1.0)}
     out.append(cl)
     out.append(wall_pairs_scene())
+    out += hertz_scenes(out)
+    return out
+
+
+def hertz_scenes(scenes):
+    """The two-size scenes with LAMMPS' Hertz normal force (pair granular hertz kn damp, mass_velocity damping):
+    F = kn sqrt(R_eff delta) delta, kn = 2.9 (a distinct value; the stiffness at delta = 0.05, R_eff = 0.24 is
+    0.24 k_n-units, near the Hookean scenes' 1.3)."""
+    out = []
+    for name in ("oblique_distinct", "cluster_distinct"):
+        s = json.loads(json.dumps(next(q for q in scenes if q["name"] == name)))
+        s["name"] = name.replace("_distinct", "_hertz")
+        s["description"] = s["description"] + "; LAMMPS only, Hertz normal force (hertz kn = 2.9 damp 0.37)"
+        s["engines"] = ["lammps"]
+        s["contact"] = {"lammps": dict(LMP_DISTINCT, normal="hertz", kn=2.9)}
+        out.append(s)
     return out
 
 

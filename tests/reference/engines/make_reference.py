@@ -132,6 +132,16 @@ def spring_cmds(s):
     return L
 
 
+def lammps_gran(c):
+    """The pair granular coefficients: `normal` hooke (default) or hertz (F = kn sqrt(R_eff delta) delta), damping
+    mass_velocity, linear_history, rolling sds, no twisting."""
+    normal = c.get("normal", "hooke")
+    if normal not in ("hooke", "hertz"):
+        raise SystemExit("contact.lammps.normal must be hooke or hertz, not %r" % normal)
+    return ("%s %s %s tangential linear_history %s %s %s rolling sds %s %s %s twisting none damping mass_velocity"
+            % ((normal,) + tuple(fnum(c[k]) for k in ("kn", "damp", "kt", "xgammat", "mu", "kR", "gammaR", "muR"))))
+
+
 def wall_cmds(s, engine):
     """One `fix wall/gran` per plane wall, acting on the free atoms, defined after gravity (post_force order: pair,
     gravity, walls; docs/engines.md 7.6). LIGGGHTS: `primitive type 1 zplane Z0` (two-sided; the wall's material is
@@ -153,9 +163,7 @@ def wall_cmds(s, engine):
                      "primitive type 1 %splane %s%s" % (k + 1, ax, pos, shear))
         else:
             c = s["contact"]["lammps"]
-            gran = ("hooke %s %s tangential linear_history %s %s %s rolling sds %s %s %s twisting none "
-                    "damping mass_velocity" % tuple(fnum(c[q]) for q in
-                                                    ("kn", "damp", "kt", "xgammat", "mu", "kR", "gammaR", "muR")))
+            gran = lammps_gran(c)
             lohi = "%s NULL" % pos if side == 1 else "NULL %s" % pos
             L.append("fix wall%d free wall/gran granular %s %splane %s%s" % (k + 1, gran, ax, lohi, shear))
     return L
@@ -209,9 +217,7 @@ def write_input(s, engine, tdir):
         L += ["units lj", "atom_style sphere", "atom_modify map array sort 0 0", "boundary %s" % bnd,
               "newton off", "comm_modify vel yes", "processors 1 1 1", "read_data data.txt",
               "neighbor %s bin" % fnum(s["skin"]), "neigh_modify delay 0 every 1 check yes"]
-        gran = ("hooke %s %s tangential linear_history %s %s %s rolling sds %s %s %s twisting none "
-                "damping mass_velocity" % tuple(fnum(c[k]) for k in
-                                                ("kn", "damp", "kt", "xgammat", "mu", "kR", "gammaR", "muR")))
+        gran = lammps_gran(c)
         if float(c.get("F0", 0.0)) > 0.0:
             t = c["table"]
             write_table(s, os.path.join(tdir, "attr.table"))

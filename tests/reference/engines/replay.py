@@ -560,7 +560,11 @@ class Sim:
         mi, mj = self.m[i], self.m[j]
         meff = mi * mj / (mi + mj)
         delta = radsum - r
-        Fne = c["kn"] * delta
+        if c.get("normal", "hooke") == "hertz":
+            # normal hertz (pair_granular.cpp): Fne = knfac delta with knfac = E, then Fne *= a, a = sqrt(delta Reff)
+            Fne = (c["kn"] * delta) * math.sqrt(delta * Reff)
+        else:
+            Fne = c["kn"] * delta
         pref = c["damp"] * meff
         Fdamp = -pref * vnnr
         Fntot = Fne + Fdamp
