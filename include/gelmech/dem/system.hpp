@@ -53,7 +53,7 @@ namespace gelmech::dem {
 /// Whether pairs of two wall particles (frozen or prescribed) are evaluated: they move no particle, but the
 /// engines compute them, so the forces reported on overlapping wall particles include them.
 enum class wall_pairs {
-  convention,  ///< as the law's convention says (contact::*_convention::wall_pair_forces: the engines' yes, seed no)
+  convention,  ///< as the law's convention says (its `wall_pair_forces`: the engines' yes, the seed's no)
   skip,        ///< never (the cheaper choice when wall particles' forces are not read individually)
   compute,     ///< always
 };
