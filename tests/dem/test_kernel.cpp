@@ -457,7 +457,8 @@ TEST_CASE("dem::system: a Hertz collision has the analytic maximum overlap and d
     if (gap < 0) ++contact_steps;
     seen_max = gelmech_test::nan_max(seen_max, -gap);
   }
-  // Verlet's error in the turning point is O(dt^2) of d_max: 2000 steps per contact give ~1e-7; 1e-5 is margin
+  // Verlet's error in the turning point, and the sampling of the peak at whole steps, are O((pi dt / t_c)^2) of
+  // d_max: 2.5e-6 with 2000 steps per contact; 1e-5 leaves a margin of 4
   CHECK(!(std::abs(seen_max - d_max) > 1e-5 * d_max));
   // the duration counted in whole steps: within one step
   CHECK(!(std::abs(double(contact_steps) * dt - t_c) > 1.5 * dt));

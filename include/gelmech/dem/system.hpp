@@ -676,14 +676,21 @@ class system {
         pair_reff_[e] = ri * rj / (ri + rj);
       }
   }
-  bool geometry(const view& q, std::size_t i, std::size_t j, std::uint8_t shift, std::size_t e,
-                contact::pair_state<Real>& s) const noexcept {
+  // x_i - (x_j + shift): the separation of entry (i, j, shift), in the engines' operation order.
+  std::array<Real, 3> separation(const view& q, std::size_t i, std::size_t j, std::uint8_t shift) const noexcept {
     const Real* xi = q.x + 3 * i;
     const Real* xj = q.x + 3 * j;
     const auto& sh = shift_table_[shift];
-    const Real dx = xi[0] - (xj[0] + sh[0]);
-    const Real dy = xi[1] - (xj[1] + sh[1]);
-    const Real dz = xi[2] - (xj[2] + sh[2]);
+    return {xi[0] - (xj[0] + sh[0]), xi[1] - (xj[1] + sh[1]), xi[2] - (xj[2] + sh[2])};
+  }
+  Real pair_rsq(const view& q, std::size_t i, std::size_t j, std::uint8_t shift) const noexcept {
+    const auto [dx, dy, dz] = separation(q, i, j, shift);
+    return dx * dx + dy * dy + dz * dz;
+  }
+
+  bool geometry(const view& q, std::size_t i, std::size_t j, std::uint8_t shift, std::size_t e,
+                contact::pair_state<Real>& s) const noexcept {
+    const auto [dx, dy, dz] = separation(q, i, j, shift);
     const Real rsq = dx * dx + dy * dy + dz * dz;
     const Real radsum = q.rad[i] + q.rad[j];
     if (rsq >= radsum * radsum) return false;
@@ -909,9 +916,14 @@ class system {
           for (std::size_t h = 0; h < history_size; ++h) history_j_[std::size_t(e) * history_size + h] = 0;
       }
     }
+    clear_partner_forces(e);
+    active_[e] = 0;
+  }
+
+  // The partner-side force and torque entry e left in jbuf_ (the gather adds them to its partner).
+  void clear_partner_forces(std::uint32_t e) noexcept {
     Real* jb = jbuf_.data() + 6 * std::size_t(nl_.t_pos[e]);
     for (int d = 0; d < 6; ++d) jb[d] = 0;
-    active_[e] = 0;
   }
 
   // LIGGGHTS' rule for entry e (in contact at the last evaluation, or holding a stale history) that does not touch
@@ -919,10 +931,7 @@ class system {
   // contact_distance_factor (R_i + R_j) (surfacesClose; docs/engines.md 4.2, 4.31) and keep it beyond (stale).
   template <bool Update>
   void separate(const view& q, std::size_t i, std::size_t j, std::uint8_t shift, std::uint32_t e) noexcept {
-    if (active_[e] == 1) {
-      Real* jb = jbuf_.data() + 6 * std::size_t(nl_.t_pos[e]);
-      for (int d = 0; d < 6; ++d) jb[d] = 0;
-    }
+    if (active_[e] == 1) clear_partner_forces(e);
     if constexpr (Update) {
       const Real radsum = q.rad[i] + q.rad[j], c = set_.contact_distance_factor;
       if (pair_rsq(q, i, j, shift) < (c * c) * radsum * radsum) {
@@ -933,16 +942,6 @@ class system {
       }
     }
     active_[e] = 2;
-  }
-
-  Real pair_rsq(const view& q, std::size_t i, std::size_t j, std::uint8_t shift) const noexcept {
-    const Real* xi = q.x + 3 * i;
-    const Real* xj = q.x + 3 * j;
-    const auto& sh = shift_table_[shift];
-    const Real dx = xi[0] - (xj[0] + sh[0]);
-    const Real dy = xi[1] - (xj[1] + sh[1]);
-    const Real dz = xi[2] - (xj[2] + sh[2]);
-    return dx * dx + dy * dy + dz * dz;
   }
 
   void size_lane_scratch() {
