@@ -17,6 +17,7 @@
 #include "gelmech/contact/tangential/cundall_strack.hpp"
 #include "gelmech/contact/tangential/none.hpp"
 #include "gelmech/contact/time_step.hpp"
+#include "gelmech/contact/type_table.hpp"
 #include "gelmech/contact/types.hpp"
 
 namespace gelmech::contact {

@@ -66,7 +66,7 @@ dem::particles<double> particles_of(const json& scene) {
     auto v = vec<double>(p.at("v"));
     if (how == dem::motion::prescribed) v = vec<double>(p.at("move_velocity"));
     ps.add(p.at("id").get<std::int64_t>(), vec<double>(p.at("x")), 0.5 * p.at("diameter").get<double>(),
-           p.at("mass").get<double>(), how, 0, v, vec<double>(p.at("omega")));
+           p.at("mass").get<double>(), how, 0, v, vec<double>(p.at("omega")), p.value("type", 1) - 1);
   }
   return ps;
 }
@@ -117,6 +117,27 @@ typename Law::params lammps_params(const json& c) {
   return p;
 }
 
+/// The coefficients of atom types a and b (1-based) of a scene's contact block: a matrix entry's [a-1][b-1], a
+/// number as it is (README: `types`).
+json pair_contact(const json& c, int a, int b) {
+  json out = json::object();
+  for (auto it = c.begin(); it != c.end(); ++it)
+    out[it.key()] = it.value().is_array() ? it.value().at(a - 1).at(b - 1) : it.value();
+  return out;
+}
+
+/// The scene's per-type-pair coefficients for one engine's law (one type unless the scene sets `types`).
+template <class Law, class ParamsOf>
+contact::type_table<Law> table_of(const json& scene, const std::string& engine, ParamsOf params_of) {
+  const json& c = scene.at("contact").at(engine);
+  const int n = scene.value("types", 1);
+  if (n == 1) return contact::type_table<Law>::uniform(params_of(c));
+  contact::type_table<Law> t(n);
+  for (int a = 1; a <= n; ++a)
+    for (int b = a; b <= n; ++b) t.set(a - 1, b - 1, params_of(pair_contact(c, a, b)));
+  return t;
+}
+
 // max that keeps a NaN: std::max(m, NaN) returns m, so a trajectory gone NaN would pass a "<= tol" check.
 double worst(double m, double d) {
   return std::isnan(m) || std::isnan(d) ? std::numeric_limits<double>::quiet_NaN() : std::max(m, d);
@@ -130,10 +151,10 @@ struct deviation {
   std::vector<double> per_frame;  // max over quantities of the relative deviation, per frame
 };
 
-/// The scene's plane walls (README: `walls`), each with the pair law's coefficients (the engines' inputs give the
-/// walls the particles' own material).
+/// The scene's plane walls (README: `walls`): with one type the pair law's coefficients (the engines' inputs give
+/// the walls the particles' own material), with several those of the wall's type (LIGGGHTS `primitive type T`).
 template <class Law>
-dem::plane_wall<Law> wall_of(const json& w, const typename Law::params& lp) {
+dem::plane_wall<Law> wall_of(const json& w, const contact::type_table<Law>& lp) {
   typename dem::plane_wall<Law>::params p;
   const std::string axis = w.at("axis");
   REQUIRE_MESSAGE((axis == "x" || axis == "y" || axis == "z"), "wall axis " << axis);
@@ -141,11 +162,12 @@ dem::plane_wall<Law> wall_of(const json& w, const typename Law::params& lp) {
   p.position = w.at("position");
   p.side = w.at("side");
   if (w.contains("shear") && !w.at("shear").is_null()) p.shear = vec<double>(w.at("shear"));
-  return dem::plane_wall<Law>(p, Law::mix(lp));
+  if (lp.types() == 1) return dem::plane_wall<Law>(p, lp(0, 0));
+  return dem::plane_wall<Law>(p, lp, w.value("type", 1) - 1);
 }
 
 template <class Law, class Terms = dem::no_thermostat>
-deviation compare(const json& scene, const std::string& engine, const typename Law::params& lp,
+deviation compare(const json& scene, const std::string& engine, const contact::type_table<Law>& lp,
                   Terms terms = Terms{}) {
   const auto ps = particles_of(scene);
   const std::size_t atoms = ps.size(), frames = scene.at("nsteps").get<std::size_t>() + 1;
@@ -158,7 +180,7 @@ deviation compare(const json& scene, const std::string& engine, const typename L
   if constexpr (Law::sized_normal) st.time_step_overlap = 0.1;  // Hertz: the guard's stiffness at a large overlap
   if (engine == "liggghts")  // LIGGGHTS' history rule (docs/engines.md 4.31)
     st.contact_distance_factor = scene.at("contact").at("liggghts").at("contact_distance_factor");
-  dem::system<Law, Terms> sys(ps, box_of(scene), lp, st, std::move(terms));
+  dem::system<Law, Terms> sys(dem::by_type, ps, box_of(scene), lp, st, std::move(terms));
   // the central pair spring of the sliding and rolling scenes: F_a = K (x_b - x_a), F_b = K (x_a - x_b)
   const json& spring = scene.at("external").at("pair_spring");
   std::size_t ia = 0, ib = 0;
@@ -238,7 +260,7 @@ std::string report(const std::string& name, const std::string& engine, const dev
 
 /// The scene with its walls as force terms (the engines define them after gravity, so they follow it here too).
 template <class Law>
-deviation compare_scene(const json& scene, const std::string& engine, const typename Law::params& lp) {
+deviation compare_scene(const json& scene, const std::string& engine, const contact::type_table<Law>& lp) {
   const json walls = scene.value("walls", json::array());
   if (walls.empty()) return compare<Law>(scene, engine, lp);
   using wall_t = dem::plane_wall<Law>;
@@ -254,12 +276,14 @@ void check_scene(const std::string& name) {
     const std::string engine = e;
     deviation d;
     if (engine == "liggghts") {
-      d = compare_scene<contact::liggghts_law<double>>(scene, engine, liggghts_params(scene.at("contact").at(engine)));
+      using law_l = contact::liggghts_law<double>;
+      d = compare_scene<law_l>(scene, engine, table_of<law_l>(scene, engine, liggghts_params));
     } else if (scene.at("contact").at(engine).value("normal", std::string("hooke")) == "hertz") {
       using hertz_l = contact::lammps_hertz_law<double>;
-      d = compare_scene<hertz_l>(scene, engine, lammps_params<hertz_l>(scene.at("contact").at(engine)));
+      d = compare_scene<hertz_l>(scene, engine, table_of<hertz_l>(scene, engine, lammps_params<hertz_l>));
     } else {
-      d = compare_scene<contact::lammps_law<double>>(scene, engine, lammps_params(scene.at("contact").at(engine)));
+      using law_l = contact::lammps_law<double>;
+      d = compare_scene<law_l>(scene, engine, table_of<law_l>(scene, engine, lammps_params<law_l>));
     }
     MESSAGE(report(name, engine, d));
     CAPTURE(engine);
@@ -312,6 +336,12 @@ TEST_CASE("engines::wall_pairs: forces between overlapping frozen and prescribed
 }
 // Hertz (LAMMPS pair granular hertz kn damp): the normal piece written against the slot contract (docs/extending.md).
 TEST_CASE("engines::oblique_hertz: big and small sphere, Hertz normal force (LAMMPS)") { check_scene("oblique_hertz"); }
+TEST_CASE("engines::cluster_types: two materials, per-type-pair coefficients, two sizes, periodic x-y, walls") {
+  check_scene("cluster_types");
+}
+TEST_CASE("engines::plane_walls_types: two materials, plane walls of material 2 (LIGGGHTS primitive type 2)") {
+  check_scene("plane_walls_types");
+}
 TEST_CASE("engines::cluster_hertz: two sizes, periodic x-y, walls, Hertz normal force (LAMMPS)") {
   check_scene("cluster_hertz");
 }

@@ -171,6 +171,16 @@ TEST_CASE("protocol::checkpoint: states no run writes are refused even with a va
   // The writer refuses a checksum list that does not match the targets done.
   CHECK(error_of([&] { protocol::write_checkpoint<run_t>(path.string(), f.sc, f.st, {}); })
             .find("measurement_checksums.size() = 0 must equal the targets done, 1") != std::string::npos);
+  // and a state of several materials, which the format (one material) cannot hold
+  {
+    auto st = f.st;
+    st.particles.type[2] = 1;
+    const auto e = error_of([&] { protocol::write_checkpoint<run_t>(path.string(), f.sc, st, {"c0"}); });
+    CHECK_MESSAGE(e.find("material type of particle id " + std::to_string(st.particles.id[2]) +
+                         " = 1 is not 0: the experiment's checkpoint (version 1) holds scenes of one material") !=
+                      std::string::npos,
+                  e);
+  }
   fs::remove(path);
 }
 

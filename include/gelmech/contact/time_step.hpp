@@ -13,15 +13,18 @@
 #include <Eigen/Eigenvalues>
 
 #include "gelmech/contact/law.hpp"
+#include "gelmech/contact/type_table.hpp"
 #include "gelmech/core/error.hpp"
 
 namespace gelmech::contact {
 
-/// One kind of sphere: radius [D] and mass [m]; solid spheres, moment of inertia 0.4 m R^2.
+/// One kind of sphere: radius [D], mass [m] and material type (the row of a type_table; 0 with one material);
+/// solid spheres, moment of inertia 0.4 m R^2.
 template <class Real>
 struct sphere_species {
   Real radius;
   Real mass;
+  int type = 0;
 };
 
 /// Result of the critical-time-step analysis.
@@ -101,16 +104,13 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
 
 }  // namespace detail
 
-/// Critical time step of `Law` (coefficients c) for contacts between the given species (all pairs are checked;
-/// the lightest pair decides), with the springs linearised at `overlap` [D] (the law's normal_stiffness there:
-/// any overlap for a Hookean law; for a stiffening one such as Hertz, the largest overlap the scene reaches).
-/// Throws gelmech::invalid_argument for an empty set, non-positive radius/mass/safety, a negative overlap, or a
-/// normal stiffness that is not > 0 at that overlap.
-template <class Law>
-time_step_limit<typename Law::real> critical_time_step(const typename Law::coeffs& c,
+namespace detail {
+
+/// critical_time_step over every pair of species, the coefficients of species a and b from coeffs_of(a, b).
+template <class Law, class CoeffsOf>
+time_step_limit<typename Law::real> critical_time_step(const CoeffsOf& coeffs_of,
                                                        const std::vector<sphere_species<typename Law::real>>& species,
-                                                       typename Law::real safety = typename Law::real(0.25),
-                                                       typename Law::real overlap = typename Law::real(0)) {
+                                                       typename Law::real safety, typename Law::real overlap) {
   using Real = typename Law::real;
   constexpr const char* where = "gelmech::contact::critical_time_step";
   if (species.empty()) throw invalid_argument(std::string(where) + ": species is empty");
@@ -121,7 +121,7 @@ time_step_limit<typename Law::real> critical_time_step(const typename Law::coeff
     require_positive(where, "mass", sp.mass);
   }
   for (const auto& sp : species) {
-    const Real k_n = Law::normal_stiffness(c, overlap, sp.radius / 2);  // R_eff of two such spheres
+    const Real k_n = Law::normal_stiffness(coeffs_of(sp, sp), overlap, sp.radius / 2);  // R_eff of two such spheres
     if (!(k_n > Real(0)))
       throw_invalid_argument(where, "overlap", overlap,
                              ("gives the normal stiffness " + std::to_string(double(k_n)) +
@@ -133,7 +133,7 @@ time_step_limit<typename Law::real> critical_time_step(const typename Law::coeff
   time_step_limit<Real> best{std::numeric_limits<Real>::infinity(), 0, 0, "none", 0};
   for (std::size_t a = 0; a < species.size(); ++a) {
     for (std::size_t b = a; b < species.size(); ++b) {
-      const auto pm = detail::linearised_pair<Law>(c, species[a], species[b], overlap);
+      const auto pm = linearised_pair<Law>(coeffs_of(species[a], species[b]), species[a], species[b], overlap);
       const Eigen::Matrix<Work, 12, 12> K = (pm.Kn + pm.Kt + pm.Kr).template cast<Work>();
       const Eigen::Matrix<Work, 12, 12> M = pm.M.template cast<Work>();
       Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<Work, 12, 12>> es(K, M);
@@ -159,6 +159,42 @@ time_step_limit<typename Law::real> critical_time_step(const typename Law::coeff
   }
   best.dt_recommended = best.dt_critical * safety;
   return best;
+}
+
+}  // namespace detail
+
+/// Critical time step of `Law` (coefficients c) for contacts between the given species (all pairs are checked;
+/// the lightest pair decides), with the springs linearised at `overlap` [D] (the law's normal_stiffness there:
+/// any overlap for a Hookean law; for a stiffening one such as Hertz, the largest overlap the scene reaches).
+/// Throws gelmech::invalid_argument for an empty set, non-positive radius/mass/safety, a negative overlap, or a
+/// normal stiffness that is not > 0 at that overlap. The species' types are ignored (one material).
+template <class Law>
+time_step_limit<typename Law::real> critical_time_step(const typename Law::coeffs& c,
+                                                       const std::vector<sphere_species<typename Law::real>>& species,
+                                                       typename Law::real safety = typename Law::real(0.25),
+                                                       typename Law::real overlap = typename Law::real(0)) {
+  using S = sphere_species<typename Law::real>;
+  return detail::critical_time_step<Law>([&](const S&, const S&) -> const typename Law::coeffs& { return c; },
+                                         species, safety, overlap);
+}
+
+/// The same for several materials: the pair of species a and b has the coefficients table(a.type, b.type). Throws
+/// gelmech::invalid_argument also for a species type outside the table or an incomplete table.
+template <class Law>
+time_step_limit<typename Law::real> critical_time_step(const type_table<Law>& table,
+                                                       const std::vector<sphere_species<typename Law::real>>& species,
+                                                       typename Law::real safety = typename Law::real(0.25),
+                                                       typename Law::real overlap = typename Law::real(0)) {
+  constexpr const char* where = "gelmech::contact::critical_time_step";
+  table.require_complete(where);
+  for (const auto& sp : species)
+    if (sp.type < 0 || sp.type >= table.types())
+      throw_invalid_argument(where, "species type", sp.type,
+                             ("must lie in [0, " + std::to_string(table.types() - 1) + "]").c_str());
+  using S = sphere_species<typename Law::real>;
+  return detail::critical_time_step<Law>(
+      [&](const S& a, const S& b) -> const typename Law::coeffs& { return table(a.type, b.type); }, species, safety,
+      overlap);
 }
 
 }  // namespace gelmech::contact

@@ -62,6 +62,7 @@ struct term_view {
   const Real* sqrt_inertia;
   Real dt;
   std::uint64_t step;
+  const std::int32_t* type = nullptr;  ///< material types (particles::type)
 };
 
 /// Uniform gravity: F += m g on each free particle; potential energy -sum m g . x (x unwrapped, relative to the

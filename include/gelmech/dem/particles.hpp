@@ -42,12 +42,15 @@ struct particles {
   std::vector<motion> mode;         ///< free / frozen / prescribed
   std::vector<std::int32_t> group;  ///< user label (e.g. 0 network, 1 bottom wall, 2 top wall) for tallies
   std::vector<std::int32_t> image;  ///< periodic image counts, 3 per particle: unwrapped = x + image * L
+  std::vector<std::int32_t> type;   ///< material: the row of the law's contact::type_table (0 with one material)
 
   std::size_t size() const noexcept { return id.size(); }
 
-  /// Appends one particle; returns its index. Throws gelmech::invalid_argument for a bad radius or mass.
+  /// Appends one particle; returns its index. Throws gelmech::invalid_argument for a bad radius, mass or material
+  /// type (< 0; the system checks it against its type_table).
   std::size_t add(std::int64_t pid, const std::array<Real, 3>& pos, Real rad, Real m, motion how = motion::free,
-                  std::int32_t grp = 0, const std::array<Real, 3>& vel = {}, const std::array<Real, 3>& w = {}) {
+                  std::int32_t grp = 0, const std::array<Real, 3>& vel = {}, const std::array<Real, 3>& w = {},
+                  std::int32_t material = 0) {
     constexpr const char* where = "gelmech::dem::particles::add";
     require_positive(where, "radius", rad);
     require_positive(where, "mass", m);
@@ -56,6 +59,7 @@ struct particles {
       require_finite(where, "v", vel[k]);
       require_finite(where, "omega", w[k]);
     }
+    if (material < 0) throw_invalid_argument(where, "material", material, "must be >= 0");
     id.push_back(pid);
     for (int k = 0; k < 3; ++k) {
       x.push_back(pos[k]);
@@ -69,6 +73,7 @@ struct particles {
     mass.push_back(m);
     mode.push_back(how);
     group.push_back(grp);
+    type.push_back(material);
     return id.size() - 1;
   }
 
@@ -87,6 +92,7 @@ struct particles {
     visit(mass, 1);
     visit(mode, 1);
     visit(group, 1);
+    visit(type, 1);
   }
 
   void reserve(std::size_t n) {

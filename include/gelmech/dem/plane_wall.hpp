@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "gelmech/contact/convention.hpp"
+#include "gelmech/contact/type_table.hpp"
 #include "gelmech/contact/types.hpp"
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/force_terms.hpp"
@@ -57,9 +58,28 @@ class plane_wall {
     std::array<Real, history_size> history{};
   };
 
-  /// The wall with its own mixed law coefficients (its material: Law::mix(params), e.g. the particles' own).
-  plane_wall(const params& p, const typename Law::coeffs& coeffs) : p_(p), coeffs_(coeffs) {
+  /// The wall with its own mixed law coefficients (its material: Law::mix(params), e.g. the particles' own), the
+  /// same with spheres of every type (LAMMPS' fix wall/gran has one set of coefficients).
+  plane_wall(const params& p, const typename Law::coeffs& coeffs) : p_(p), coeffs_(coeffs) { validate(); }
+  /// A wall of material type `wall_type` of a type table: its contact with a sphere of type t has the coefficients
+  /// materials(wall_type, t) (LIGGGHTS' `primitive type T` walls). Throws gelmech::invalid_argument for an
+  /// incomplete table or a wall type outside it; a sphere's type must be a row of the table.
+  plane_wall(const params& p, const contact::type_table<Law>& materials, int wall_type) : p_(p) {
     constexpr const char* where = "gelmech::dem::plane_wall";
+    materials.require_complete(where);
+    if (wall_type < 0 || wall_type >= materials.types())
+      throw_invalid_argument(where, "wall_type", wall_type,
+                             ("must lie in [0, " + std::to_string(materials.types() - 1) + "]").c_str());
+    coeffs_ = materials(wall_type, 0);
+    for (int t = 0; t < materials.types(); ++t) by_type_.push_back(materials(wall_type, t));
+    if (by_type_.size() == 1) by_type_.clear();
+    validate();
+  }
+
+ private:
+  void validate() const {
+    constexpr const char* where = "gelmech::dem::plane_wall";
+    const params& p = p_;
     if (p.axis < 0 || p.axis > 2) throw_invalid_argument(where, "axis", p.axis, "must be 0 (x), 1 (y) or 2 (z)");
     if (p.side != 1 && p.side != -1)
       throw_invalid_argument(where, "side", p.side, "must be +1 (spheres above the plane) or -1 (below)");
@@ -71,6 +91,7 @@ class plane_wall {
                              "must lie in the wall's plane: its component along the axis moves the plane (`velocity`)");
   }
 
+ public:
   const params& parameters() const noexcept { return p_; }
   /// The plane's coordinate at the last evaluated step.
   Real position() const noexcept { return w_; }
@@ -79,6 +100,14 @@ class plane_wall {
 
   void bind(const particles<Real>& ps) {
     const std::size_t n = ps.size();
+    if (!by_type_.empty())
+      for (std::size_t i = 0; i < n; ++i)
+        if (ps.type[i] < 0 || std::size_t(ps.type[i]) >= by_type_.size()) {
+          const std::string name = "type of particle id " + std::to_string(ps.id[i]);
+          const std::string req = "must lie in [0, " + std::to_string(by_type_.size() - 1) +
+                                  "]: the wall's type table has " + std::to_string(by_type_.size()) + " types";
+          throw_invalid_argument("gelmech::dem::plane_wall", name.c_str(), ps.type[i], req.c_str());
+        }
     history_.assign(n * (history_size > 0 ? history_size : 1), Real(0));
     active_.assign(n, 0);
     force_.assign(3 * n, Real(0));
@@ -106,7 +135,7 @@ class plane_wall {
       return;
     }
     contact::force_torque<Real> out;
-    Law::template apply_wall<Update>(coeffs_, s, history_.data() + i * history_size, out);
+    Law::template apply_wall<Update>(coeffs_of(q.type, i), s, history_.data() + i * history_size, out);
     active_[i] = 1;
     for (int d = 0; d < 3; ++d) {
       f[d] += out.force[d];
@@ -123,7 +152,7 @@ class plane_wall {
       contact::pair_state<Real> s;
       if (!geometry(ps.x.data(), ps.v.data(), ps.omega.data(), ps.radius.data(), ps.mass.data(), i, Real(0), s))
         continue;
-      const auto c = Law::energy(coeffs_, s, history_.data() + i * history_size);
+      const auto c = Law::energy(coeffs_of(ps.type.data(), i), s, history_.data() + i * history_size);
       e += c.normal + c.tangential + c.rolling + c.cohesion;
     }
     return e;
@@ -186,6 +215,11 @@ class plane_wall {
  private:
   params p_;
   typename Law::coeffs coeffs_;
+  std::vector<typename Law::coeffs> by_type_;  // per sphere type (a wall of a type table with several types)
+
+  const typename Law::coeffs& coeffs_of(const std::int32_t* type, std::size_t i) const noexcept {
+    return by_type_.empty() ? coeffs_ : by_type_[std::size_t(type[i])];
+  }
   Real w_ = 0;
   std::vector<Real> history_;
   std::vector<std::uint8_t> active_;

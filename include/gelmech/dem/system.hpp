@@ -21,6 +21,7 @@
 #include "gelmech/contact/lanes.hpp"
 #include "gelmech/contact/law.hpp"
 #include "gelmech/contact/time_step.hpp"
+#include "gelmech/contact/type_table.hpp"
 #include "gelmech/core/assert.hpp"
 #include "gelmech/core/error.hpp"
 #include "gelmech/dem/box.hpp"
@@ -99,6 +100,12 @@ struct premixed_t {
   explicit premixed_t() = default;
 };
 inline constexpr premixed_t premixed{};
+/// Tag of system's constructor from per-type-pair coefficients (system(by_type, particles, box, table, settings)):
+/// a tag, so that a braced Law::params argument of the other constructors stays unambiguous.
+struct by_type_t {
+  explicit by_type_t() = default;
+};
+inline constexpr by_type_t by_type{};
 
 /// Law: a contact::law<...>. Terms: the force terms (dem/force_terms.hpp) besides settings::gravity, one term
 /// (e.g. a thermostat, langevin or drag) or dem::terms<A, B, ...>; no_thermostat for none.
@@ -148,12 +155,34 @@ class system {
   /// needs them before the system (e.g. for its time step) mixes once. `dem::premixed` selects this constructor.
   system(premixed_t, particles<Real> ps, const box<Real>& b, const typename Law::coeffs& law_coeffs,
          const settings<Real>& s, Terms terms = Terms{})
+      : system(by_type, std::move(ps), b, contact::type_table<Law>::of_coeffs(law_coeffs), s, std::move(terms)) {}
+
+  /// Several materials (`dem::by_type` selects this constructor): the contact of particles of types a and b
+  /// (particles::type) has the coefficients materials(a, b). Throws gelmech::invalid_argument for an incomplete
+  /// table or a particle whose type is not a row of it. With more than one type the pair loop runs one contact per
+  /// law call (lanes_in_use() is 1).
+  system(by_type_t, particles<Real> ps, const box<Real>& b, const contact::type_table<Law>& materials,
+         const settings<Real>& s, Terms terms = Terms{})
       : p_(std::move(ps)),
         box_(b),
         set_(s),
-        coeffs_(law_coeffs),
+        table_(materials),
+        coeffs_(materials(0, 0)),
+        typed_(materials.types() > 1),
         terms_(detail::make_term_tuple<Real>(s.gravity, std::move(terms))) {
     constexpr const char* where = "gelmech::dem::system";
+    table_.require_complete(where);
+    if (p_.type.size() != p_.size())
+      throw_invalid_argument(where, "particles.type.size()", p_.type.size(),
+                             ("must equal the number of particles " + std::to_string(p_.size())).c_str());
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.type[i] < 0 || p_.type[i] >= table_.types()) {
+        const std::string name = "type of particle id " + std::to_string(p_.id[i]);
+        const std::string req = "must lie in [0, " + std::to_string(table_.types() - 1) +
+                                "]: the law's type_table has " + std::to_string(table_.types()) +
+                                (table_.types() == 1 ? " type" : " types");
+        throw_invalid_argument(where, name.c_str(), p_.type[i], req.c_str());
+      }
     box_.validate(where);
     require_positive(where, "dt", set_.dt);
     require_nonnegative(where, "skin", set_.skin);
@@ -169,7 +198,8 @@ class system {
     check_ids();
     if (p_.size() > 0) {
       const auto [lo, hi] = std::minmax_element(p_.radius.begin(), p_.radius.end());
-      Law::check_radii(coeffs_, *lo, *hi);
+      for (int a = 0; a < table_.types(); ++a)
+        for (int c = a; c < table_.types(); ++c) Law::check_radii(table_(a, c), *lo, *hi);
     }
     check_time_step();
     if (set_.threads < 0 || set_.threads > thread_limit)
@@ -225,7 +255,14 @@ class system {
   particles<Real>& state_mut() noexcept { return p_; }
   const box<Real>& domain() const noexcept { return box_; }
   const settings<Real>& config() const noexcept { return set_; }
+  /// The coefficients of the law (of type pair (0, 0) when there are several materials).
   const typename Law::coeffs& coeffs() const noexcept { return coeffs_; }
+  /// The per-type-pair coefficients (one type unless the system was built from a type_table).
+  const contact::type_table<Law>& materials() const noexcept { return table_; }
+  /// The coefficients of the contact of particles i and j (indices).
+  const typename Law::coeffs& coeffs(std::size_t i, std::size_t j) const noexcept {
+    return typed_ ? table_(p_.type[i], p_.type[j]) : coeffs_;
+  }
   /// The first force term that is a thermostat (is_thermostat: langevin, drag).
   auto& thermostat() noexcept {
     constexpr std::size_t k = detail::first_thermostat<term_tuple>();
@@ -248,7 +285,7 @@ class system {
   /// Contacts per law call in the pair loop of step(): 1 (scalar), lane_width, or dispatch_lane_width when the
   /// AVX2 loop was chosen at run time. The trajectory does not depend on it.
   int lanes_in_use() const noexcept {
-    if (!uses_lanes || !set_.contact_lanes) return 1;
+    if (!uses_lanes || !set_.contact_lanes || typed_) return 1;
     return avx2_lanes_ ? dispatch_lane_width : lane_width;
   }
 
@@ -261,6 +298,7 @@ class system {
 
   /// The critical time step of this law for these particles.
   contact::time_step_limit<Real> time_step_limit() const {
+    if (typed_) return contact::critical_time_step<Law>(table_, species(), Real(0.25), set_.time_step_overlap);
     return contact::critical_time_step<Law>(coeffs_, species(), Real(0.25), set_.time_step_overlap);
   }
 
@@ -375,8 +413,8 @@ class system {
           (add(t), ...);
         },
         terms_);
-    for_each_contact([&](std::size_t, std::size_t, const auto& s, const auto&, const Real* h) {
-      const auto e = Law::energy(coeffs_, s, h);
+    for_each_contact([&](std::size_t i, std::size_t j, const auto& s, const auto&, const Real* h) {
+      const auto e = Law::energy(coeffs(i, j), s, h);
       r.normal += e.normal;
       r.tangential += e.tangential;
       r.rolling += e.rolling;
@@ -451,12 +489,15 @@ class system {
   particles<Real> p_;
   box<Real> box_;
   settings<Real> set_;
-  typename Law::coeffs coeffs_;
+  contact::type_table<Law> table_;
+  typename Law::coeffs coeffs_;  // table_(0, 0): the one material's, read by the pair loops unless typed_
+  bool typed_ = false;           // more than one material: the loops read table_ at pair_type_[entry]
   term_tuple terms_;
   neighbor_list<Real> nl_;
   std::vector<Real> history_;       // entries x history_size
   std::vector<std::uint8_t> active_;  // entry in contact at the last force evaluation
   std::vector<Real> pair_meff_, pair_reff_;  // per entry: m_eff and R_eff
+  std::vector<std::uint32_t> pair_type_;     // per entry: table_.index(type_i, type_j) (typed_ only)
   std::vector<Real> jbuf_;          // entries x 6: force and torque on the partner (second particle), stored in
                                     // transpose order (slot nl_.t_pos[e]) so that the gather reads it sequentially
   std::vector<Real> x_build_;       // positions at the last build
@@ -496,13 +537,20 @@ class system {
   }
 
   std::vector<contact::sphere_species<Real>> species() const {
+    // Polydisperse sets: the first 32 species of each material bound the analysis cost.
+    constexpr std::size_t cap = 32;
     std::vector<contact::sphere_species<Real>> sp;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      const contact::sphere_species<Real> s{p_.radius[i], p_.mass[i]};
-      const bool seen = std::any_of(sp.begin(), sp.end(),
-                                    [&](const auto& t) { return t.radius == s.radius && t.mass == s.mass; });
-      if (!seen) sp.push_back(s);
-      if (sp.size() >= 32) break;  // polydisperse sets: the first 32 species bound the analysis cost
+    std::vector<std::size_t> of_type(std::size_t(table_.types()), 0);
+    std::size_t full = 0;
+    for (std::size_t i = 0; i < p_.size() && full < of_type.size(); ++i) {
+      const contact::sphere_species<Real> s{p_.radius[i], p_.mass[i], p_.type[i]};
+      if (of_type[std::size_t(s.type)] >= cap) continue;
+      const bool seen = std::any_of(sp.begin(), sp.end(), [&](const auto& t) {
+        return t.radius == s.radius && t.mass == s.mass && t.type == s.type;
+      });
+      if (seen) continue;
+      sp.push_back(s);
+      if (++of_type[std::size_t(s.type)] == cap) ++full;
     }
     if (sp.empty()) sp.push_back({Real(0.5), Real(1)});
     return sp;
@@ -675,6 +723,12 @@ class system {
         pair_meff_[e] = mi * mj / (mi + mj);
         pair_reff_[e] = ri * rj / (ri + rj);
       }
+    if (typed_) {
+      pair_type_.resize(e_n);
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        for (std::uint32_t e = nl_.offsets[i]; e < nl_.offsets[i + 1]; ++e)
+          pair_type_[e] = static_cast<std::uint32_t>(table_.index(p_.type[i], p_.type[nl_.partner[e]]));
+    }
   }
   // x_i - (x_j + shift): the separation of entry (i, j, shift), in the engines' operation order.
   std::array<Real, 3> separation(const view& q, std::size_t i, std::size_t j, std::uint8_t shift) const noexcept {
@@ -788,9 +842,11 @@ class system {
     const std::uint32_t* const partner = nl_.partner.data();
     const std::uint8_t* const shift = nl_.shift.data();
     const std::uint32_t* const t_pos = nl_.t_pos.data();
+    const bool typed = typed_;
+    const std::uint32_t* const ptype = pair_type_.data();
     bool rows_done = false;
     if constexpr (Update && uses_lanes) {
-      if (set_.contact_lanes) {
+      if (set_.contact_lanes && !typed_) {
         contact_rows_lanes();
         rows_done = true;
       }
@@ -814,7 +870,8 @@ class system {
           continue;
         }
         contact::force_torque<Real> out;
-        Law::template apply<Update>(coeffs_, s, hist, out);
+        const typename Law::coeffs& c = typed ? table_.at_index(ptype[e]) : coeffs_;
+        Law::template apply<Update>(c, s, hist, out);
         active[e] = 1;
         fi += out.force;
         ti += out.torque_i;
@@ -824,7 +881,7 @@ class system {
             contact::pair_state<Real> sj;
             if (geometry(q, j, i, static_cast<std::uint8_t>(26 - shift[e]), e, sj)) {
               contact::force_torque<Real> oj;
-              Law::template apply<Update>(coeffs_, sj, hist_j, oj);
+              Law::template apply<Update>(c, sj, hist_j, oj);
               for (int k = 0; k < 3; ++k) {
                 jb[k] = oj.force[k];
                 jb[3 + k] = oj.torque_i[k];
@@ -862,7 +919,7 @@ class system {
     // what the terms see; firstprivate: a copy per thread, whose fields the loop keeps in registers (a shared
     // struct is read through a pointer, and its fields were reloaded for every particle: 10 % more instructions)
     term_view<Real> tv{q.x, q.v, q.w, q.rad, q.mass, p_.id.data(), inertia_.data(), sqrt_mass_.data(),
-                       sqrt_inertia_.data(), set_.dt, step_};
+                       sqrt_inertia_.data(), set_.dt, step_, p_.type.data()};
     GELMECH_OMP(omp parallel for schedule(static) num_threads(nt_) if (par_) firstprivate(tv))
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
       const auto i = static_cast<std::size_t>(ii);

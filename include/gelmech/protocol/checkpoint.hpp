@@ -114,6 +114,10 @@ void write_checkpoint(const std::string& path, const scene& sc, const typename C
     throw_invalid_argument(where, "measurement_checksums.size()", measurement_checksums.size(),
                            ("must equal the targets done, " + std::to_string(st.next_target)).c_str());
   const auto& p = st.particles;
+  for (std::size_t i = 0; i < p.type.size(); ++i)
+    if (p.type[i] != 0)
+      throw_invalid_argument(where, ("material type of particle id " + std::to_string(p.id[i])).c_str(), p.type[i],
+                             "is not 0: the experiment's checkpoint (version 1) holds scenes of one material");
   nlohmann::json header;
   header["identity"] =
       identity_of<typename Consolidation::law_type, typename Consolidation::thermostat_type>(sc).to_json();
@@ -241,6 +245,7 @@ checkpoint_data<Consolidation> read_checkpoint(const std::string& path, const sc
   rd.get_vector(p.group, n, "group");
   rd.get_vector(p.image, 3 * n, "image");
   rd.get_vector(st.contacts, ncontacts, "contact");
+  p.type.assign(n, 0);  // the experiment's scenes have one material: the format (version 1) stores no types
   if (!rd.at_end()) rd.fail("has bytes after its contact records");
 
   // The state itself (a valid checksum over a state this run cannot have written is still refused).

@@ -237,6 +237,53 @@ def scenes():
     out.append(cl)
     out.append(wall_pairs_scene())
     out += hertz_scenes(out)
+    out += types_scenes(out)
+    return out
+
+
+def sym(d11, d12, d22):
+    return [[d11, d12], [d12, d22]]
+
+
+# Two materials: every coefficient of every type pair distinct (type pair (1, 1) has the *_DISTINCT values), so
+# that a law reading the coefficients of the wrong pair, or of (a, b) for (b, a) in a mixed pair's partner, fails.
+LIG_TYPES = {"kn": sym(1.3, 1.05, 0.85), "kt": sym(0.55, 0.47, 0.41), "gamman": sym(0.37, 0.31, 0.27),
+             "gammat": sym(0.23, 0.19, 0.16), "mu": sym(0.31, 0.43, 0.52), "mu_r": sym(0.17, 0.13, 0.09),
+             "contact_distance_factor": 1.05}
+LMP_TYPES = {"kn": sym(1.3, 1.05, 0.85), "damp": sym(0.37, 0.31, 0.27), "kt": sym(0.55, 0.47, 0.41),
+             "xgammat": sym(0.62, 0.57, 0.51), "mu": sym(0.31, 0.43, 0.52), "kR": sym(0.83, 0.71, 0.64),
+             "gammaR": sym(0.071, 0.058, 0.049), "muR": sym(0.17, 0.13, 0.09), "F0": 0.0}
+
+
+def types_scenes(scenes):
+    """Atom types: the two-size scenes with two materials, each particle's type drawn independently of its size
+    (a seeded coin), wall particles included; both engines read per-type-pair coefficients (LIGGGHTS
+    `peratomtypepair 2`, LAMMPS one `pair_coeff a b` per pair). plane_walls_types (LIGGGHTS only: LAMMPS' fix
+    wall/gran has one set of coefficients): the plane walls are of material 2 (`primitive type 2`)."""
+    out = []
+    seed = 20271225
+    rng = random.Random(seed)
+    for name, engines in (("cluster_distinct", ["liggghts", "lammps"]), ("plane_walls", ["liggghts"])):
+        s = json.loads(json.dumps(next(q for q in scenes if q["name"] == name)))
+        s["name"] = name.replace("_distinct", "") + "_types"
+        s["engines"] = engines
+        s["types"] = 2
+        for p in s["particles"]:
+            p["type"] = rng.choice((1, 2))
+        s["contact"] = {"liggghts": dict(LIG_TYPES)}
+        if "lammps" in engines:
+            s["contact"]["lammps"] = dict(LMP_TYPES)
+        n2 = sum(p["type"] == 2 for p in s["particles"])
+        s["description"] = (s["description"] + "; two materials (types drawn at random, independent of size: %d of "
+                            "type 1, %d of type 2), every coefficient of every type pair distinct"
+                            % (len(s["particles"]) - n2, n2))
+        if s.get("walls"):
+            for w in s["walls"]:
+                w["type"] = 2
+            s["description"] = (s["description"].replace(" (the walls use the particles' own)", "") +
+                                "; the plane walls are of material 2 (LIGGGHTS primitive type 2)")
+        s["generator"] = dict(s["generator"], types_seed=seed)
+        out.append(s)
     return out
 
 

@@ -79,6 +79,9 @@ class Sim:
         self.prd = [self.hi[k] - self.lo[k] for k in range(3)]
         self.skin = s["skin"]
         self.c = s["contact"][engine]
+        # atom types (README: `types`): each coefficient a number or a matrix over type pairs
+        self.type = [int(p.get("type", 1)) for p in P]
+        self.cpair = {}
         self.cdf = self.c.get("contact_distance_factor", 1.0) if engine == "liggghts" else 1.0
         self.table = Table(self.c) if engine == "lammps" and float(self.c.get("F0", 0.0)) > 0 else None
         self.hist = {}        # (i, j, shift) -> [6 doubles]   (i = the atom whose list holds the pair)
@@ -91,11 +94,18 @@ class Sim:
         # each atom's wall history (tangential then rolling, zeroed at the first step without contact)
         self.walls = []
         for w in s.get("walls") or []:
-            self.walls.append({"axis": "xyz".index(w["axis"]), "pos": w["position"],
+            self.walls.append({"axis": "xyz".index(w["axis"]), "pos": w["position"], "type": int(w.get("type", 1)),
                                "vwall": list(w["shear"]) if w.get("shear") else [0.0, 0.0, 0.0],
                                "hist": [[0.0] * 6 for _ in P]})
         # per step (1..nsteps): contacts evaluated, of which at the Coulomb cap, at the rolling cap (--caps)
         self.caps = []
+
+    def coeffs(self, ta, tb):
+        """The contact coefficients of atom types ta and tb: a matrix entry's [ta-1][tb-1], a number as it is."""
+        key = (ta, tb)
+        if key not in self.cpair:
+            self.cpair[key] = {k: (v[ta - 1][tb - 1] if isinstance(v, list) else v) for k, v in self.c.items()}
+        return self.cpair[key]
 
     # ---------------------------------------------------------------- neighbour lists
     def shifts(self):
@@ -285,7 +295,7 @@ class Sim:
     def wall_liggghts(self, i, w, update):
         """fix wall/gran ... primitive type 1 zplane Z0: two-sided, gap |d| - R <= 0, r = R - overlap, en = d/r,
         R_eff = R, m_eff = m; the surface model's wall rotation cr w / r drives epsd2 (docs/engines.md 7.6)."""
-        c, a, h = self.c, w["axis"], w["hist"][i]
+        c, a, h = self.coeffs(w["type"], self.type[i]), w["axis"], w["hist"][i]  # primitive type T: pair (T, t_i)
         radi = self.r[i]
         dd = self.x[i][a] - w["pos"]
         gap = (dd if dd > 0 else -dd) - radi
@@ -434,7 +444,7 @@ class Sim:
             self.t[i][k] += -radi * tor[k] + tr[k]
 
     def pair_liggghts(self, i, j, sh, update):
-        c = self.c
+        c = self.coeffs(self.type[i], self.type[j])
         xi, xj = self.x[i], self.ghost_x(j, sh)
         delx, dely, delz = xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]
         rsq = delx * delx + dely * dely + delz * delz
@@ -536,7 +546,7 @@ class Sim:
                 self.t[j][k] += Tj[k]
 
     def pair_lammps(self, i, j, sh, update):
-        c = self.c
+        c = self.coeffs(self.type[i], self.type[j])
         xi, xj = self.x[i], self.ghost_x(j, sh)
         delx, dely, delz = xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]
         rsq = delx * delx + dely * dely + delz * delz
