@@ -443,9 +443,15 @@ TEST_CASE("dem::system: a Hertz collision has the analytic maximum overlap and d
   ps.add(2, {0.55, 0, 0}, R, m, dem::motion::free, 0, {-v / 2, 0, 0}, {0, 0, 0});
   const double dt = t_c / 2000;
   dem::settings<double> st = gelmech_test::run_settings(dt, 0.1, {0, 0, 0});
-  // the guard linearises Hertz at an overlap: 0 (zero stiffness) is refused, naming it
+  // the guard linearises Hertz at an overlap: 0 (zero stiffness) is refused, naming the settings key
   CHECK_THROWS_WITH_AS(dem::system<hertz_l>(ps, gelmech_test::open_box(20.0), {{k}}, st),
-                       doctest::Contains("overlap"), gelmech::invalid_argument);
+                       doctest::Contains("gelmech::dem::system: time_step_overlap = 0 gives a normal stiffness that is "
+                                         "not > 0"),
+                       gelmech::invalid_argument);
+  st.time_step_overlap = -0.01;
+  CHECK_THROWS_WITH_AS(dem::system<hertz_l>(ps, gelmech_test::open_box(20.0), {{k}}, st),
+                       "gelmech::dem::system: time_step_overlap = -0.01 must be finite and >= 0",
+                       gelmech::invalid_argument);
   st.time_step_overlap = d_max;
   dem::system<hertz_l> s(ps, gelmech_test::open_box(20.0), {{k}}, st);
   double seen_max = 0;

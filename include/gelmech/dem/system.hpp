@@ -558,7 +558,19 @@ class system {
 
   void check_time_step() {
     if (p_.size() == 0) return;
-    const auto lim = time_step_limit();
+    constexpr const char* where = "gelmech::dem::system";
+    require_nonnegative(where, "time_step_overlap", set_.time_step_overlap);
+    contact::time_step_limit<Real> lim;
+    try {
+      lim = time_step_limit();
+    } catch (const invalid_argument& e) {
+      // the guard's overlap is the settings key time_step_overlap here (critical_time_step calls it `overlap`)
+      if (std::string(e.what()).find(": overlap = ") == std::string::npos) throw;
+      throw_invalid_argument(where, "time_step_overlap", set_.time_step_overlap,
+                             ("gives a normal stiffness that is not > 0 (" + std::string(e.what()) +
+                              "): set it to the largest overlap the scene reaches")
+                                 .c_str());
+    }
     const Real allowed = set_.max_dt_fraction * lim.dt_critical;
     if (set_.dt > allowed) {
       throw_invalid_argument("gelmech::dem::system", "dt", set_.dt,
