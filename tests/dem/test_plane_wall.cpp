@@ -222,6 +222,18 @@ TEST_CASE("dem::plane_wall: checkpoints, the spatial sort and threads leave the 
   };
   const auto resumed1 = resumed(true, 1);
   CHECK(resumed(true, 2) == resumed1);
+  // the system's checkpoint() collects the same: the step, the contacts and each term's records (the wall's; the
+  // thermostat has none)
+  {
+    const auto c = first->checkpoint();
+    CHECK(c.step == first->step_count());
+    CHECK(c.contacts.size() == contact_records.size());
+    CHECK(std::get<1>(c.terms).size() == wall_records.size());
+    auto s = make(first->state(), 1, 2);
+    s->restore(c);
+    s->run(500);
+    CHECK(positions(*s) == resumed1);
+  }
   CHECK(!(resumed(false, 1) == resumed1));  // without the wall's records the run differs: the test sees a lost history
   // and the resumed run is the uninterrupted one but for the setup evaluation's forces (one step's history
   // increment): close, not equal

@@ -23,6 +23,9 @@
 //                                                   particle i is the old perm[i], as particles::permute)
 //   Real energy(const particles<Real>& p, const box<Real>& b) const;   the term's potential energy, reported by
 //                                                   system::energies() (gravity in its own field, the rest summed)
+//   records() const; void restore(const decltype(records())&);   the term's own state (e.g. a wall's contact
+//                                                   histories): system::checkpoint() saves it, system::restore()
+//                                                   puts it back before the setup evaluation
 //   static constexpr bool is_thermostat = true;    system::thermostat() returns the first such term
 //   static constexpr bool uses_sphere_factors = true;  term_view carries I, sqrt(m), sqrt(I) (the system keeps
 //                                                   them once for all terms, sorted with the particles)
@@ -224,6 +227,28 @@ constexpr std::size_t first_thermostat() {
   else
     return first_thermostat<Tuple, I + 1>();
 }
+
+// A term with state of its own: `records()` and `restore(records)` (dem::plane_wall's histories).
+template <class T, class = void>
+struct has_records : std::false_type {};
+template <class T>
+struct has_records<T, std::void_t<decltype(std::declval<const T&>().records()),
+                                  decltype(std::declval<T&>().restore(std::declval<const T&>().records()))>>
+    : std::true_type {};
+template <class T, bool = has_records<T>::value>
+struct records_type {
+  using type = std::tuple<>;  // a stateless term: nothing to save
+};
+template <class T>
+struct records_type<T, true> {
+  using type = std::decay_t<decltype(std::declval<const T&>().records())>;
+};
+template <class Tuple>
+struct term_records;
+template <class... T>
+struct term_records<std::tuple<T...>> {
+  using type = std::tuple<typename records_type<T>::type...>;
+};
 
 }  // namespace detail
 }  // namespace gelmech::dem

@@ -453,6 +453,29 @@ class system {
     return out;
   }
 
+  /// Everything a run needs besides its particles to continue bitwise: the step count (which keys the thermostat
+  /// noise), the contact records and each force term's own records (terms with records()/restore(); the others,
+  /// gravity and the thermostats, are derived from the particles and the step).
+  struct checkpoint_state {
+    std::uint64_t step = 0;
+    std::vector<contact_record> contacts;
+    typename detail::term_records<term_tuple>::type terms;
+  };
+  /// The run state of this step (with state(): the whole run).
+  checkpoint_state checkpoint() const {
+    checkpoint_state c;
+    c.step = step_;
+    c.contacts = contact_records();
+    save_terms(c.terms, std::make_index_sequence<std::tuple_size_v<term_tuple>>{});
+    return c;
+  }
+  /// Continues from checkpoint() on a system constructed from the saved particles: every term's records, then
+  /// restore(step, contacts) (whose setup evaluation computes the forces from the restored histories).
+  void restore(const checkpoint_state& c) {
+    restore_terms(c.terms, std::make_index_sequence<std::tuple_size_v<term_tuple>>{});
+    restore(c.step, c.contacts);
+  }
+
   /// Continues a saved run: a system constructed from the saved particles (positions, velocities, spins,
   /// images) takes the saved step count (which keys the thermostat noise) and contact histories, and re-derives
   /// its forces from that state (the engines' setup at the start of a run). Prescribed particles continue from
@@ -528,6 +551,21 @@ class system {
   int nt_ = 1;        // OpenMP threads of this system
   bool par_ = false;  // run the loops in parallel
   std::uint64_t step_ = 0;
+
+  template <std::size_t... I>
+  void save_terms(typename detail::term_records<term_tuple>::type& r, std::index_sequence<I...>) const {
+    [[maybe_unused]] auto one = [&](auto& out, const auto& term) {
+      if constexpr (detail::has_records<std::decay_t<decltype(term)>>::value) out = term.records();
+    };
+    (one(std::get<I>(r), std::get<I>(terms_)), ...);
+  }
+  template <std::size_t... I>
+  void restore_terms(const typename detail::term_records<term_tuple>::type& r, std::index_sequence<I...>) {
+    [[maybe_unused]] auto one = [&](const auto& in, auto& term) {
+      if constexpr (detail::has_records<std::decay_t<decltype(term)>>::value) term.restore(in);
+    };
+    (one(std::get<I>(r), std::get<I>(terms_)), ...);
+  }
 
   void check_ids() {
     index_.clear();
