@@ -287,6 +287,21 @@ TEST_CASE("io::lammps_data: malformed input names the file, the line and the fie
                        "gelmech::io::read_lammps_data: bad.data:12: Atoms field 'type' = 1: atom type 1 has no particle "
                        "kind in the caller's map (types 2)",
                        gelmech::invalid_argument);
+  // materials: the kind maps atom types to particles::type (default 0 for every atom); a negative one is refused
+  {
+    std::string h2 = h;
+    h2.replace(h2.find("1 atom types"), 12, "2 atom types");
+    const std::string two = h2 + atoms + a1 + "2 2 1 1.9 2 3.5 1.0\n";
+    CHECK(io::parse_lammps_data<double>(two, "two.data").particles.type == std::vector<std::int32_t>{0, 0});
+    io::lammps_read_options<double> m;
+    m.kind = io::kinds_by_type<double>({{1, {dem::motion::free, 0, 0}}, {2, {dem::motion::free, 0, 1}}});
+    CHECK(io::parse_lammps_data<double>(two, "two.data", m).particles.type == std::vector<std::int32_t>{0, 1});
+    m.kind = io::kinds_by_type<double>({{1, {dem::motion::free, 0, 0}}, {2, {dem::motion::free, 0, -1}}});
+    CHECK_THROWS_WITH_AS((void)io::parse_lammps_data<double>(two, "two.data", m),
+                         "gelmech::io::read_lammps_data: two.data:13: Atoms field 'type' = 2: the kind's material = -1 "
+                         "must be >= 0",
+                         gelmech::invalid_argument);
+  }
   CHECK_THROWS_WITH_AS((void)io::read_lammps_data<double>("/nonexistent/dir/x.data"),
                        "gelmech::io::read_lammps_data: cannot open '/nonexistent/dir/x.data' for reading",
                        gelmech::runtime_error);

@@ -36,10 +36,12 @@
 
 namespace gelmech::io {
 
-/// What a LAMMPS atom type stands for in gelmech: how the particle moves and its group label.
+/// What a LAMMPS atom type stands for in gelmech: how the particle moves, its group label and its material (the
+/// row of the law's contact::type_table, particles::type; 0 by default: one material, whatever the atom types).
 struct particle_kind {
   dem::motion mode = dem::motion::free;
   std::int32_t group = 0;
+  std::int32_t material = 0;
 };
 
 /// LAMMPS' mass of a sphere from its data-file density: `density*(((c*r)*r)*r)` with c = 4.0*MY_PI/3.0, in this
@@ -441,7 +443,7 @@ lammps_data<Real> parse_lammps_data(std::string_view text, const std::string& na
   out.type.reserve(n);
   for (std::size_t i = 0; i < atoms.size(); ++i) {
     const atom_row& a = atoms[i];
-    particle_kind kind{dem::motion::free, a.type};
+    particle_kind kind{dem::motion::free, a.type, 0};
     if (options.kind) {
       try {
         kind = options.kind(a.type, a.x);
@@ -455,7 +457,11 @@ lammps_data<Real> parse_lammps_data(std::string_view text, const std::string& na
         v[d] = vel[i][d];
         w[d] = vel[i][3 + d];
       }
-    out.particles.add(a.id, a.x, a.radius, lammps_sphere_mass(a.density, a.radius), kind.mode, kind.group, v, w);
+    if (kind.material < 0)
+      ctx.invalid(a.line_number, std::string("Atoms field 'type' = ") + std::to_string(a.type) +
+                                     ": the kind's material = " + std::to_string(kind.material) + " must be >= 0");
+    out.particles.add(a.id, a.x, a.radius, lammps_sphere_mass(a.density, a.radius), kind.mode, kind.group, v, w,
+                      kind.material);
     for (int d = 0; d < 3; ++d) out.particles.image[3 * i + d] = a.image[d];
     out.type.push_back(a.type);
   }
