@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <random>
 
+#include <doctest/doctest.h>
+
 #include "gelmech/contact.hpp"
 #include "gelmech/dem.hpp"
 
@@ -65,6 +67,20 @@ inline dem::settings<double> run_settings(double dt = 0.02, double skin = 0.2, s
   s.skin = skin;
   s.gravity = gravity;
   return s;
+}
+
+/// Two systems' states are equal value for value (== : +0 and -0 compare equal; a zero coefficient can leave a
+/// signed zero where an absent piece adds nothing).
+template <class A, class B>
+void check_same_trajectory(const A& a, const B& b) {
+  const auto& x = a.state();
+  const auto& y = b.state();
+  REQUIRE(x.id == y.id);
+  CHECK(x.x == y.x);
+  CHECK(x.v == y.v);
+  CHECK(x.omega == y.omega);
+  CHECK(x.f == y.f);
+  CHECK(x.torque == y.torque);
 }
 
 /// max for error accumulators that keeps a NaN (std::max(m, NaN) returns m, so a NaN would pass a bound check).

@@ -55,19 +55,7 @@ std::unique_ptr<dem::system<Law, thermo>> run(const typename Law::params& p, std
   return sys;
 }
 
-// Equal values (== : +0 and -0 compare equal; a zero coefficient can leave a signed zero where the absent piece
-// adds nothing).
-template <class A, class B>
-void check_same_trajectory(const A& a, const B& b) {
-  const auto& x = a.state();
-  const auto& y = b.state();
-  REQUIRE(x.id == y.id);
-  CHECK(x.x == y.x);
-  CHECK(x.v == y.v);
-  CHECK(x.omega == y.omega);
-  CHECK(x.f == y.f);
-  CHECK(x.torque == y.torque);
-}
+using gelmech_test::check_same_trajectory;
 
 }  // namespace
 

@@ -155,13 +155,7 @@ TEST_CASE("dem::system: a type table whose pairs all have one law gives the one-
   one.run(400);
   two.run(400);
   CHECK(one.rebuilds() > 5);
-  const auto& a = one.state();
-  const auto& b = two.state();
-  CHECK(a.id == b.id);
-  CHECK(a.x == b.x);
-  CHECK(a.v == b.v);
-  CHECK(a.omega == b.omega);
-  CHECK(a.f == b.f);
+  gelmech_test::check_same_trajectory(one, two);
   CHECK(one.energies().total() == two.energies().total());
   int contacts = 0;
   for (int z : one.contact_numbers()) contacts += z;
