@@ -1,5 +1,6 @@
 gelmech_add_test(dem SOURCES test_pair_physics.cpp test_oscillators.cpp test_kernel.cpp test_invariants.cpp test_contact_forces.cpp
-                 test_absent_pieces.cpp test_force_terms.cpp test_plane_wall.cpp test_types.cpp LIBS gelmech::dem TIMEOUT 600)
+                 test_absent_pieces.cpp test_force_terms.cpp test_plane_wall.cpp test_types.cpp
+                 test_exact_checkpoint.cpp LIBS gelmech::dem TIMEOUT 600)
 
 # The force-term contract of dem/force_terms.hpp: a term without a valid add() must fail to compile with the message
 # that names it (case 0, a valid term, must build). Built as the contact slot cases are (tests/contact).

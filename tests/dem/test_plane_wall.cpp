@@ -234,6 +234,14 @@ TEST_CASE("dem::plane_wall: checkpoints, the spatial sort and threads leave the 
     s->run(500);
     CHECK(positions(*s) == resumed1);
   }
+  // the exact state continues the uninterrupted run itself, the wall's records included
+  {
+    auto s = make(first->state(), 0, 2);
+    s->restore_exactly(first->exact_checkpoint());
+    s->run(500);
+    CHECK(positions(*s) == ref);
+    CHECK(s->term<wall_t>().wall_force() == fw_ref);
+  }
   CHECK(!(resumed(false, 1) == resumed1));  // without the wall's records the run differs: the test sees a lost history
   // and the resumed run is the uninterrupted one but for the setup evaluation's forces (one step's history
   // increment): close, not equal

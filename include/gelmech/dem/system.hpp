@@ -508,7 +508,110 @@ class system {
     setup();
   }
 
+  /// The whole state of the run at this step, from which restore_exactly() continues bit for bit: the particles as
+  /// they are (positions not wrapped since the last neighbour-list build, forces of the last evaluation), the
+  /// prescribed particles' reference positions, the positions of the last build and the build count (they decide
+  /// the next rebuild and sort), and the per-entry contact state: histories,
+  /// contact flags and partner-side forces. checkpoint()/restore() instead re-derive the list and the forces (the
+  /// engines' setup): the same physics, not the same bits. An exact state is larger (every list entry, not only
+  /// the contacts) and belongs to this build of the list: it is for resuming a run of the same settings.
+  struct exact_state {
+    particles<Real> state;
+    std::uint64_t step = 0;
+    std::vector<Real> x0;              ///< prescribed particles: position at step0
+    std::vector<std::uint64_t> step0;
+    std::vector<Real> x_build;         ///< positions at the last build
+    std::uint64_t builds = 0;
+    std::vector<Real> history, history_j;  ///< entries x history_size (history_j: LAMMPS mode only, else empty)
+    std::vector<std::uint8_t> active;      ///< entries
+    std::vector<Real> partner_forces;      ///< entries x 6, in the list's transpose order (the forces
+                                           ///< for_each_contact reports before the next step)
+    std::uint64_t list_fingerprint = 0;    ///< of the list's rows, partners and shifts (checked at restore)
+    typename detail::term_records<term_tuple>::type terms;
+  };
+  exact_state exact_checkpoint() const {
+    exact_state s;
+    s.state = p_;
+    s.step = step_;
+    s.x0 = x0_;
+    s.step0 = step0_;
+    s.x_build = x_build_;
+    s.builds = nl_.builds;
+    s.history = history_;
+    if constexpr (two_sided) s.history_j = history_j_;
+    s.active = active_;
+    s.partner_forces = jbuf_;
+    s.list_fingerprint = list_fingerprint();
+    save_terms(s.terms, std::make_index_sequence<std::tuple_size_v<term_tuple>>{});
+    return s;
+  }
+  /// Continues exactly from exact_checkpoint() on a system constructed from s.state with the same box, law and
+  /// settings (the thread count may differ): no setup evaluation, the list rebuilt from the saved build positions
+  /// (and checked against the saved one), everything else copied. Throws gelmech::invalid_argument for a state of
+  /// other particles or of another size, gelmech::runtime_error when the rebuilt list differs (other skin, box or
+  /// wall_pairs setting).
+  void restore_exactly(const exact_state& s) {
+    constexpr const char* where = "gelmech::dem::system::restore_exactly";
+    const std::size_t n = p_.size();
+    if (s.state.id != p_.id)
+      throw_invalid_argument(where, "state", s.state.size(),
+                             "must hold the particles of this system in its order (construct it from s.state)");
+    auto require_size = [&](const char* name, std::size_t got, std::size_t want) {
+      if (got != want)
+        throw_invalid_argument(where, name, got, ("must be " + std::to_string(want)).c_str());
+    };
+    require_size("x0.size()", s.x0.size(), 3 * n);
+    require_size("step0.size()", s.step0.size(), n);
+    require_size("x_build.size()", s.x_build.size(), 3 * n);
+    if (s.builds == 0) throw_invalid_argument(where, "builds", s.builds, "must be >= 1 (a system builds its list)");
+    p_ = s.state;
+    std::vector<Real> x = std::move(p_.x);
+    p_.x = s.x_build;
+    nl_.builds = static_cast<std::size_t>(s.builds - 1);
+    nl_.build(p_, box_, set_.skin, nt_, par_, computes_wall_pairs());
+    p_.x = std::move(x);
+    if (list_fingerprint() != s.list_fingerprint)
+      throw runtime_error(std::string(where) +
+                          ": the neighbour list rebuilt from the saved build positions differs from the saved one "
+                          "(another skin, box or wall_pairs setting than the run that saved it)");
+    const std::size_t e = nl_.entries();
+    require_size("history.size()", s.history.size(), e * history_size);
+    require_size("history_j.size()", s.history_j.size(), two_sided ? e * history_size : 0);
+    require_size("active.size()", s.active.size(), e);
+    require_size("partner_forces.size()", s.partner_forces.size(), 6 * e);
+    step_ = s.step;
+    x0_ = s.x0;
+    step0_ = s.step0;
+    x_build_ = s.x_build;
+    max_displacement2_ = 0;  // derived: the next step's first half recomputes it from x_build before it is read
+    history_ = s.history;
+    if constexpr (two_sided) history_j_ = s.history_j;
+    active_ = s.active;
+    jbuf_ = s.partner_forces;
+    old_nl_ = neighbor_list<Real>{};
+    old_history_.clear();
+    old_history_j_.clear();
+    old_active_.clear();
+    old_ids_ = p_.id;
+    if constexpr (uses_lanes) size_lane_scratch();
+    cache_pair_constants();
+    restore_terms(s.terms, std::make_index_sequence<std::tuple_size_v<term_tuple>>{});
+  }
+
  private:
+  // FNV-1a over the list's rows, partners and shifts: a rebuilt list is the saved one.
+  std::uint64_t list_fingerprint() const noexcept {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](const void* data, std::size_t bytes) {
+      const auto* b = static_cast<const unsigned char*>(data);
+      for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
+    };
+    mix(nl_.offsets.data(), nl_.offsets.size() * sizeof(std::uint32_t));
+    mix(nl_.partner.data(), nl_.partner.size() * sizeof(std::uint32_t));
+    mix(nl_.shift.data(), nl_.shift.size());
+    return h;
+  }
+
   particles<Real> p_;
   box<Real> box_;
   settings<Real> set_;
