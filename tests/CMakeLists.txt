@@ -48,7 +48,9 @@ function(gelmech_add_test name)
                              -fno-sanitize-recover=all)
       target_link_options(${exe} PRIVATE -fsanitize=${GELMECH_SANITIZE})
     endif()
-    set(props TIMEOUT ${T_TIMEOUT})  # OpenMP settings for parallel ctest: see doctest_main.cpp
+    # OpenMP settings for parallel ctest: see doctest_main.cpp. A registered case whose filter selects no test case
+    # (a name CMake split at a ';') fails instead of passing without running anything.
+    set(props TIMEOUT ${T_TIMEOUT} FAIL_REGULAR_EXPRESSION "test cases: +0 [|]")
     if(T_LABELS)
       list(APPEND props LABELS "${T_LABELS}")
     endif()

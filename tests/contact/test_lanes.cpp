@@ -145,7 +145,7 @@ typename seed_law<Real>::params seed_params() {
 
 }  // namespace
 
-TEST_CASE("contact::lanes: the seed law's lane form is bitwise the scalar law (double, float; 1, 2, 4, 8 lanes)") {
+TEST_CASE("contact::lanes: the seed law's lane form is bitwise the scalar law (double, float, 1, 2, 4, 8 lanes)") {
   static_assert(seed_law<double>::lanes_supported);
   check_lanes<seed_law<double>, 1>(seed_params<double>(), 3000);
   check_lanes<seed_law<double>, 2>(seed_params<double>(), 2000);

@@ -130,7 +130,7 @@ TEST_CASE("dem::system: contact history survives neighbour rebuilds and spatial 
   CHECK(contacts > 20);
 }
 
-TEST_CASE("dem::system: frozen and prescribed wall particles; wall forces balance the network's") {
+TEST_CASE("dem::system: frozen and prescribed wall particles, wall forces balance the network's") {
   const double L = 6.0, H = 6.0;
   auto ps = random_gas<double>(60, L, H, 3, 0.3);
   for (std::size_t i = 0; i < ps.size(); ++i)

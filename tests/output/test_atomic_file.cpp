@@ -131,7 +131,7 @@ TEST_CASE("io::staged_directory: commit replaces the previous directory as a who
   CHECK(slurp(out / "frames" / "f0.vtp") == "frame");
 }
 
-TEST_CASE("io::staged_directory: commit creates a directory that did not exist; trailing slash accepted") {
+TEST_CASE("io::staged_directory: commit creates a directory that did not exist, trailing slash accepted") {
   const auto d = scratch_dir("staged_create");
   io::staged_directory stage(d / "fresh" / "");
   CHECK(stage.final_path() == d / "fresh");
@@ -152,7 +152,7 @@ TEST_CASE("io::staged_directory: the portable two-rename commit replaces and rem
   CHECK(listing(out) == std::vector<std::string>{"b.csv"});
 }
 
-TEST_CASE("io::staged_directory: a stale staging directory of our pid is cleared; a file as final is refused") {
+TEST_CASE("io::staged_directory: a stale staging directory of our pid is cleared, a file as final is refused") {
   const auto d = scratch_dir("staged_stale");
   const fs::path out = d / "run";
   fs::path stale = out;

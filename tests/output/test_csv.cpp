@@ -83,7 +83,7 @@ struct comma_numpunct : std::numpunct<char> {
 };
 }  // namespace
 
-TEST_CASE("io::csv: numbers ignore the stream's and the global locale; the stream keeps its locale") {
+TEST_CASE("io::csv: numbers ignore the stream's and the global locale, the stream keeps its locale") {
   const std::locale comma(std::locale::classic(), new comma_numpunct);
   const std::locale previous = std::locale::global(comma);
   std::ostringstream os;  // imbued with the global locale

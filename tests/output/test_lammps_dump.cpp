@@ -120,7 +120,7 @@ TEST_CASE_TEMPLATE("io::lammps_dump: one frame reads back exactly", Real, float,
   CHECK(f.rows.back()[0] == 2147483000.0);
 }
 
-TEST_CASE("io::lammps_dump: without coordination or extras only the standard columns; periodicity from the box") {
+TEST_CASE("io::lammps_dump: without coordination or extras only the standard columns, periodicity from the box") {
   auto s = make_output_sample<double>(3);
   s.box.periodic = {false, true, true};
   for (std::size_t i = 0; i < 3; ++i) s.particles.x[3 * i + 2] = 1;  // inside along z, which is periodic now
@@ -130,9 +130,12 @@ TEST_CASE("io::lammps_dump: without coordination or extras only the standard col
   CHECK(f.bounds_flags == "ff pp pp");
   CHECK(f.columns == std::vector<std::string>{"id", "type", "x", "y", "z", "radius", "vx", "vy", "vz"});
 
-  // A centre exactly at hi of a bounded axis is outside [lo, hi), where LAMMPS loses atoms: hi moves to its top.
+  // A centre exactly at hi of a bounded axis is outside [lo, hi), where LAMMPS loses atoms: hi moves to its top;
+  // a centre below lo moves lo to its bottom. (Until 2026-12-25 this case never ran under ctest: its name held a
+  // ';', at which CMake split it, and its first check expected lo to move for a centre inside the box.)
   s.box.periodic = {true, true, false};
   s.particles.x[3 * 2 + 2] = s.box.hi[2];
+  s.particles.x[3 * 1 + 2] = s.box.lo[2] - 0.25;
   const auto b = io::lammps_dump_bounds(s.particles, s.box, 2);
   CHECK(b[0] == s.particles.x[3 * 1 + 2] - s.particles.radius[1]);
   CHECK(b[1] == s.box.hi[2] + s.particles.radius[2]);

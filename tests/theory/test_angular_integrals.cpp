@@ -141,7 +141,7 @@ TEST_CASE_TEMPLATE("theory::angular_integrals: Eq. (18) and the full-range value
 
 // The seed prints int_0^theta_r sin^3 cos^2 = 2/15 - (cos^3 - cos^5) and int_theta_r^pi/2 cos^3 sin^2 = cos^3 - cos^5.
 // Both are wrong except at theta_r = pi/2 (and the first also fails at theta_r = 0, where it gives 2/15, not 0).
-TEST_CASE("theory::angular_integrals: the printed Eq. (20) disagrees with quadrature; the corrected one agrees") {
+TEST_CASE("theory::angular_integrals: the printed Eq. (20) disagrees with quadrature, the corrected one agrees") {
   for (double th : {0.0, 0.3, 0.7, 1.1, 1.4}) {
     const double c = std::cos(th), s = std::sin(th);
     const long double q1 = reference(kinds<double>()[0], 0.0, th);

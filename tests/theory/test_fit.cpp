@@ -41,7 +41,7 @@ TEST_CASE_TEMPLATE("theory::fit_power_law: against mpmath OLS with standard erro
   }
 }
 
-TEST_CASE_TEMPLATE("theory::fit_power_law: exact power laws are recovered; covariance equals s^2 (X^T X)^-1", T, float,
+TEST_CASE_TEMPLATE("theory::fit_power_law: exact power laws are recovered, covariance equals s^2 (X^T X)^-1", T, float,
                    double, long double) {
   const T eps = std::numeric_limits<T>::epsilon();
   std::vector<T> x, y, yn;

@@ -71,7 +71,7 @@ TEST_CASE_TEMPLATE("theory::critical_strain: vanishes with F0 or mu, and scales 
 // exponent range of T, against the stable form 2 mu F0 (mubar + sqrt(mubar^2 + 1)) / (k_t L) in cpp_bin_float_50
 // (exponent range ~1e+-646456993: nothing over- or underflows there). Where the true e_c is a normal T: within the
 // bound above (1 ulp); beyond the largest T: +inf; below the smallest normal: within one denormal step.
-TEST_CASE_TEMPLATE("theory::critical_strain: exact at extreme magnitudes; +inf beyond the range, not NaN", T, float,
+TEST_CASE_TEMPLATE("theory::critical_strain: exact at extreme magnitudes, +inf beyond the range, not NaN", T, float,
                    double, long double) {
   using lim = std::numeric_limits<T>;
   // The case of issue 11: every product of the direct evaluation over- or underflows, e_c = 8.
