@@ -75,9 +75,29 @@ first_target& shared() {
   return f;
 }
 
+// The state at the second target's first safe point of its test (inside a target), shared by the cases below.
+struct inside_target {
+  scene sc = tiny_scene();
+  run_t::state_type st;
+  inside_target() {
+    run_t run(sc);
+    run.advance();
+    run.on_safe_point([&](const run_t& r) {
+      if (st.inside) return;
+      auto s = r.save();
+      if (s.inside->stage == "test") st = std::move(s);
+    });
+    run.advance();
+  }
+};
+inside_target& inside() {
+  static inside_target f;
+  return f;
+}
+
 }  // namespace
 
-TEST_CASE("protocol::checkpoint: every single-bit flip is refused; an intact file reads back exactly") {
+TEST_CASE("protocol::checkpoint: every single-bit flip is refused, an intact file reads back exactly") {
   auto& f = shared();
   const auto path = scratch("flip.bin");
   protocol::write_checkpoint<run_t>(path.string(), f.sc, f.st, {"c0"});
@@ -177,7 +197,7 @@ TEST_CASE("protocol::checkpoint: states no run writes are refused even with a va
     st.particles.type[2] = 1;
     const auto e = error_of([&] { protocol::write_checkpoint<run_t>(path.string(), f.sc, st, {"c0"}); });
     CHECK_MESSAGE(e.find("material type of particle id " + std::to_string(st.particles.id[2]) +
-                         " = 1 is not 0: the experiment's checkpoint (version 1) holds scenes of one material") !=
+                         " = 1 is not 0: the experiment's checkpoint holds scenes of one material") !=
                       std::string::npos,
                   e);
   }
@@ -223,4 +243,63 @@ TEST_CASE("protocol::measurement file: checksum, target index and run identity a
   fs::remove(p0);
   CHECK(error_of([&] { protocol::read_measurement_file(p0, 0, id, sum); }).find("is missing") != std::string::npos);
   fs::remove_all(p0.parent_path());
+}
+
+TEST_CASE("protocol::checkpoint inside a target: bit flips and states no run writes are refused, intact, exact") {
+  auto& f = inside();
+  REQUIRE(f.st.inside.has_value());
+  const auto path = scratch("inside.bin");
+  protocol::write_checkpoint<run_t>(path.string(), f.sc, f.st, {"c0"});
+  const std::string good = slurp(path);
+  const auto back = protocol::read_checkpoint<run_t>(path.string(), f.sc);
+  REQUIRE(back.state.inside.has_value());
+  CHECK(back.state.inside->stage == "test");
+  CHECK(back.state.inside->increment == 1);
+  CHECK(back.state.inside->h_ref == f.st.inside->h_ref);
+  CHECK(back.state.inside->modulus == f.st.inside->modulus);
+  CHECK(back.state.inside->costs.holds.steps == f.st.inside->costs.holds.steps);
+  CHECK(back.state.inside->costs.holds.steps > 0);
+  CHECK(protocol::to_json(back.state.inside->measurement) == protocol::to_json(f.st.inside->measurement));
+  CHECK(back.state.inside->measurement.snapshot.x == f.st.inside->measurement.snapshot.x);
+  CHECK(back.state.inside->measurement.snapshot_coordination == f.st.inside->measurement.snapshot_coordination);
+  CHECK(back.state.exact.history == f.st.exact.history);
+  CHECK(back.state.exact.x_build == f.st.exact.x_build);
+  CHECK(back.state.exact.step0 == f.st.exact.step0);
+  CHECK(back.state.exact.list_fingerprint == f.st.exact.list_fingerprint);
+  // one bit at ~400 offsets over the whole file
+  std::size_t refused = 0, tried = 0;
+  const std::size_t stride = good.size() / 400 + 1;
+  for (std::size_t at = 0; at < good.size(); at += stride) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ (1 << int(at % 8)));
+    spit(path, bad);
+    ++tried;
+    const std::string e = error_of([&] { protocol::read_checkpoint<run_t>(path.string(), f.sc); });
+    if (!e.empty() && e.find(path.string()) != std::string::npos) ++refused;
+    else FAIL_CHECK("a flip at byte " << at << " of " << good.size() << " was accepted: " << e);
+  }
+  CHECK(refused == tried);
+  // states no run writes, with a valid checksum
+  auto refused_state = [&](const std::function<void(run_t::state_type&)>& mutate, const char* why) {
+    auto st = f.st;
+    mutate(st);
+    protocol::write_checkpoint<run_t>(path.string(), f.sc, st, std::vector<std::string>(st.next_target, "c"));
+    const auto e = error_of([&] { protocol::read_checkpoint<run_t>(path.string(), f.sc); });
+    CHECK_MESSAGE(e.find(why) != std::string::npos, e);
+  };
+  refused_state([](auto& st) { st.inside->stage = "shear"; }, "at an unknown stage \"shear\"");
+  refused_state([](auto& st) { st.next_target = 2; }, "is inside target 2 of 2");
+  refused_state([](auto& st) { st.exact.active[0] = 3; }, "a contact flag 3");
+  refused_state([](auto& st) { st.exact.step0[0] = st.step + 1; }, "reference step after the saved step");
+  refused_state([](auto& st) { st.exact.history[1] = std::numeric_limits<double>::infinity(); }, "not finite");
+  refused_state([](auto& st) { st.exact.x_build[3 * 5 + 2] = 1e200; }, "build position outside the run's box");
+  refused_state([&](auto& st) { st.contacts = f.st.exact.history.empty() ? st.contacts : shared().st.contacts; },
+                "also holds contact records");
+  // a list that does not rebuild to the saved one is refused where the run continues
+  {
+    auto st = f.st;
+    st.exact.list_fingerprint ^= 1;
+    CHECK(error_of([&] { run_t r(f.sc, st); }).find("neighbour list rebuilt") != std::string::npos);
+  }
+  fs::remove(path);
 }

@@ -358,7 +358,7 @@ TEST_CASE("protocol::spatial order: the same physics in either order, to round-o
   CHECK(dother >= 1e-6);
 }
 
-TEST_CASE("protocol::consolidation: the first test's strains; a checkpoint continues bitwise") {
+TEST_CASE("protocol::consolidation: the first test's strains, a checkpoint continues bitwise") {
   const scene s = tiny_scene();
   using law = protocol::consolidation_law<contact::seed_convention>;
   using run_t = protocol::consolidation<law, dem::langevin<double>>;
@@ -404,6 +404,71 @@ TEST_CASE("protocol::consolidation: the first test's strains; a checkpoint conti
   const auto m1j = protocol::phi_measurement_from(nlohmann::json::parse(j.dump()));
   CHECK(protocol::to_json(m1j) == j);
   CHECK(m1j.loading.back().sigma_bottom == m1.loading.back().sigma_bottom);
+}
+
+TEST_CASE("protocol::run_scene: checkpoints inside a target are exact: interrupted in each stage, the same run") {
+  // The same tiny run three ways: without checkpoints inside targets; with one at every safe point (checkpoint_every
+  // 1e-9 s), uninterrupted; and with them, killed (an exception from the progress callback) in the second target's
+  // compression, its relaxation and its test, each time resumed from the last checkpoint inside that stage. All
+  // three give the same measurements (their costs' wall seconds aside) and the same final state, bit for bit.
+  namespace fs = std::filesystem;
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  scene s = tiny_scene();
+  const fs::path root = fs::temp_directory_path() / "gelmech_test_inside";
+  fs::remove_all(root);
+  auto without_seconds = [](const protocol::phi_measurement& m) {
+    auto j = protocol::to_json(m);
+    for (auto& [stage, c] : j["costs"].items()) c[1] = 0;  // [steps, seconds]: the steps stay compared
+    return j;
+  };
+  s.checkpoint_every = 0;
+  const auto plain = protocol::run_scene<law, dem::langevin<double>>(s, root / "plain", false);
+  REQUIRE(plain.complete);
+  REQUIRE(plain.measurements.size() == 2);
+  s.checkpoint_every = 1e-9;
+  const auto every = protocol::run_scene<law, dem::langevin<double>>(s, root / "every", false);
+  REQUIRE(every.measurements.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) CHECK(without_seconds(every.measurements[k]) == without_seconds(plain.measurements[k]));
+
+  struct killed {};
+  const fs::path work = root / "killed";
+  // (phase prefix, occurrence at which the run dies, stage of the checkpoint it must resume from)
+  const std::vector<std::tuple<std::string, int, std::string>> kills = {
+      {"compress to phi 0.26", 20, "compress"}, {"relax at phi 0.26", 3, "relax"}, {"test at phi 0.26, strain 0.003", 1, "test"}};
+  bool resume = false;
+  for (const auto& [phase, at, stage] : kills) {
+    int seen = 0;
+    protocol::progress_callback die = [&, &phase = phase, at = at](const protocol::progress_info& p) {
+      if (p.phase.rfind(phase, 0) == 0 && ++seen == at) throw killed{};
+    };
+    auto run = [&] { protocol::run_scene<law, dem::langevin<double>>(s, work, resume, die); };
+    CHECK_THROWS_AS(run(), killed);
+    resume = true;
+    const auto saved = protocol::read_checkpoint<run_t>((work / "checkpoint.bin").string(), s);
+    REQUIRE(saved.state.inside.has_value());
+    CHECK(saved.state.inside->stage == stage);
+    CHECK(saved.state.next_target == 1);
+    CHECK(saved.state.contacts.empty());
+    if (stage == "test") {
+      CHECK(saved.state.inside->increment == 2);
+      CHECK(saved.state.inside->measurement.snapshot.size() == saved.state.particles.size());
+    }
+  }
+  const auto resumed = protocol::run_scene<law, dem::langevin<double>>(s, work, true);
+  REQUIRE(resumed.complete);
+  REQUIRE(resumed.measurements.size() == 2);
+  CHECK(resumed.resumed_at == 1);
+  for (std::size_t k = 0; k < 2; ++k)
+    CHECK(without_seconds(resumed.measurements[k]) == without_seconds(plain.measurements[k]));
+  // the last checkpoint (after the last target) is the same state in all three
+  const auto a = protocol::read_checkpoint<run_t>((root / "plain" / "checkpoint.bin").string(), s);
+  const auto b = protocol::read_checkpoint<run_t>((work / "checkpoint.bin").string(), s);
+  CHECK(!b.state.inside.has_value());
+  CHECK(a.state.step == b.state.step);
+  CHECK(a.state.particles.x == b.state.particles.x);
+  CHECK(a.state.particles.v == b.state.particles.v);
+  fs::remove_all(root);
 }
 
 TEST_CASE("protocol::consolidation: a held state's wall stress is the network's virial stress, at rest") {

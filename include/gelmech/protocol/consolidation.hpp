@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -191,13 +192,38 @@ inline bool shows_modulus(double sigma_0, double sigma_2, double gel_stress) noe
   return sigma_2 - sigma_0 >= gel_stress;
 }
 
-/// The saved state between target phis (see save/resume in checkpoint.hpp).
-template <class Record>
+/// Where a run stands inside a target phi, at one of its safe points (between two chunks of the compression,
+/// two windows of the relaxation, two increments of the test): the stage in progress, what that stage needs to go
+/// on, the measurement so far and the target's costs so far. With the system's exact state it continues the run
+/// bit for bit (docs/protocol.md, Checkpoints).
+struct target_progress {
+  std::string stage;  ///< "compress", "relax" or "test"
+  // compress: the gap it started from, its planned steps and the steps done
+  double h_start = 0;
+  std::uint64_t planned = 0, done = 0;
+  // relax: its steps so far and whether the last check found both stresses negligible
+  std::uint64_t relax_steps = 0;
+  bool quiet = false;
+  // test: the reference gap, the last increment done, the running modulus estimate, the test's steps after its
+  // zero-strain hold began
+  double h_ref = 0;
+  int increment = 0;
+  double modulus = 0, base = 0;
+  phi_measurement measurement;  ///< the target's measurement so far (from the test on with structure and snapshot)
+  target_costs costs;           ///< the target's costs so far
+};
+
+/// A saved run state (see write_checkpoint / read_checkpoint in checkpoint.hpp): between target phis the particles
+/// and the contact records (a resume re-derives the rest, and so does the uninterrupted run: checkpoint()); inside
+/// a target (`inside` set) the system's exact state, from which the run continues bit for bit.
+template <class Record, class Exact>
 struct run_state {
-  std::size_t next_target = 0;  ///< index of the next target phi to reach
+  std::size_t next_target = 0;  ///< index of the next target phi to reach (inside: the target in progress)
   std::uint64_t step = 0;
   dem::particles<double> particles;
   std::vector<Record> contacts;
+  std::optional<target_progress> inside;
+  Exact exact;  ///< with `inside` only
 };
 
 template <class Law, class Thermostat>
@@ -207,7 +233,8 @@ class consolidation {
   using thermostat_type = Thermostat;
   using system_type = dem::system<Law, Thermostat>;
   using record_type = typename system_type::contact_record;
-  using state_type = run_state<record_type>;
+  using exact_type = typename system_type::exact_state;
+  using state_type = run_state<record_type, exact_type>;
 
   /// A fresh run from the scene's initial configuration.
   explicit consolidation(scene sc, progress_callback progress = {})
@@ -223,10 +250,20 @@ class consolidation {
   consolidation(scene sc, const state_type& st, progress_callback progress = {})
       : sc_(std::move(sc)), progress_(std::move(progress)) {
     set_run_constants();
-    sys_ = make_system(st.particles);
-    find_walls();
-    sys_->restore(st.step, st.contacts);
     next_ = st.next_target;
+    if (st.inside) {
+      if (finished())
+        throw_invalid_argument("gelmech::protocol::consolidation", "next target", next_,
+                               "is past the last target phi (a state inside a target)");
+      sys_ = make_system(st.exact.state);
+      find_walls();
+      sys_->restore_exactly(st.exact);
+      resume_ = st.inside;
+    } else {
+      sys_ = make_system(st.particles);
+      find_walls();
+      sys_->restore(st.step, st.contacts);
+    }
   }
 
   const scene& parameters() const noexcept { return sc_; }
@@ -263,15 +300,31 @@ class consolidation {
   double gap() const { return sys_->state().x[3 * top0_ + 2] - sys_->state().x[3 * bot0_ + 2]; }
   double phi() const { return sc_.particle_volume() / (side_ * side_ * gap()); }
 
-  /// The run state at this point (between target phis).
+  /// The run state at this point: between target phis, or, called from a safe-point callback (on_safe_point), the
+  /// state inside the target, exact.
   state_type save() const {
     state_type st;
     st.next_target = next_;
     st.step = sys_->step_count();
+    if (here_) {
+      st.inside = *here_;
+      st.inside->measurement = *here_m_;
+      st.exact = sys_->exact_checkpoint();
+      st.particles = st.exact.state;
+      return st;
+    }
     st.particles = sys_->state();
     st.contacts = sys_->contact_records();
     return st;
   }
+
+  /// Calls f(*this) at every safe point inside a target (between chunks of the compression, windows of the
+  /// relaxation, increments of the test), where save() returns the exact state inside the target. Saving there does
+  /// not change the run: a callback that writes checkpoints by wall time leaves the trajectory bitwise the same.
+  void on_safe_point(std::function<void(const consolidation&)> f) { safe_point_ = std::move(f); }
+  /// Whether this run continues inside a target (it was constructed from a state saved at a safe point, and has not
+  /// reached that point again yet).
+  bool resuming_inside() const noexcept { return resume_.has_value(); }
 
   /// Round trip through the saved state: the uninterrupted run continues exactly as a resumed one would.
   state_type checkpoint() {
@@ -296,15 +349,20 @@ class consolidation {
     if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::prepare", "next target", next_,
                                            "is past the last target phi");
     const double target = sc_.phi_targets[next_];
-    costs_ = target_costs{};
-    {
-      const stage_timer t(costs_.compress, *sys_);
-      compress_to(target);
-    }
     phi_measurement m;
     m.phi_target = target;
-    {
-      const stage_timer t(costs_.relax, *sys_);
+    costs_ = target_costs{};
+    const std::string from = resume_ ? resume_->stage : "compress";
+    if (resume_) {  // inside this target: its measurement and costs so far
+      m = std::move(resume_->measurement);
+      costs_ = resume_->costs;
+    }
+    if (from == "compress") {
+      stage_timer t(costs_.compress, *sys_, &active_timer_);
+      compress_to(target);
+    }
+    if (from == "compress" || from == "relax") {
+      stage_timer t(costs_.relax, *sys_, &active_timer_);
       relax_walls(m);
     }
     return m;
@@ -341,6 +399,14 @@ class consolidation {
     std::function<void(const system_type&, const run_sample&)> f;
   };
   std::vector<observer> observers_;
+  // Safe points: the callback, the progress inside the target while it runs (save() reads them), the stage timer
+  // running there (flushed into costs_ first), and the progress a resumed run continues from.
+  std::function<void(const consolidation&)> safe_point_;
+  const target_progress* here_ = nullptr;
+  const phi_measurement* here_m_ = nullptr;
+  class stage_timer;
+  stage_timer* active_timer_ = nullptr;
+  std::optional<target_progress> resume_;
 
   run_sample sample(const system_type& s, const char* stage) const {
     run_sample r;
@@ -373,14 +439,24 @@ class consolidation {
     }
   }
 
-  // Adds the steps a system made and the wall time elapsed during its lifetime to a stage's cost.
+  // Adds the steps a system made and the wall time elapsed during its lifetime to a stage's cost; registered in
+  // `slot` while it runs, so that a safe point inside its stage can flush what it has counted so far.
   class stage_timer {
    public:
-    stage_timer(stage_cost& c, const system_type& s)
-        : c_(c), s_(s), steps0_(s.step_count()), t0_(std::chrono::steady_clock::now()) {}
+    stage_timer(stage_cost& c, const system_type& s, stage_timer** slot = nullptr)
+        : c_(c), s_(s), steps0_(s.step_count()), t0_(std::chrono::steady_clock::now()), slot_(slot) {
+      if (slot_) *slot_ = this;
+    }
     ~stage_timer() {
+      flush();
+      if (slot_) *slot_ = nullptr;
+    }
+    void flush() {
+      const auto now = std::chrono::steady_clock::now();
       c_.steps += s_.step_count() - steps0_;
-      c_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+      c_.seconds += std::chrono::duration<double>(now - t0_).count();
+      steps0_ = s_.step_count();
+      t0_ = now;
     }
     stage_timer(const stage_timer&) = delete;
     stage_timer& operator=(const stage_timer&) = delete;
@@ -390,7 +466,22 @@ class consolidation {
     const system_type& s_;
     std::uint64_t steps0_;
     std::chrono::steady_clock::time_point t0_;
+    stage_timer** slot_;
   };
+
+  // A safe point of the stage in progress: p holds its own state; the measurement so far is m.
+  void safe_point(target_progress p, const phi_measurement& m) {
+    if (!safe_point_) return;
+    if (active_timer_) active_timer_->flush();
+    p.costs = costs_;
+    here_ = &p;
+    here_m_ = &m;
+    struct reset {
+      consolidation& c;
+      ~reset() { c.here_ = nullptr, c.here_m_ = nullptr; }
+    } r{*this};
+    safe_point_(*this);
+  }
 
   Thermostat make_thermostat() const {
     if constexpr (std::is_same_v<Thermostat, dem::langevin<double>>) {
@@ -584,23 +675,40 @@ class consolidation {
     }
   }
 
-  // Stage 1 / 3: both walls close at V0 until the gap of the target phi.
+  // Stage 1 / 3: both walls close at V0 until the gap of the target phi. Safe points between its 50 chunks.
   void compress_to(double target) {
     set_test_conditions(false);
     const double v0 = sc_.wall_speed();
     const double h_target = sc_.gap_at(target);
-    const double h_start = gap();
+    const bool resumed = resume_ && resume_->stage == "compress";
+    const double h_start = resumed ? resume_->h_start : gap();
+    const std::uint64_t k0 = resumed ? resume_->done : 0;
+    if (resumed) resume_.reset();  // the walls move at the saved speed: the exact state has it
     if (!(h_target < h_start)) return;  // already there (a relaxation opened it less than it was compressed)
     const double travel = (h_start - h_target) / 2;
     const auto nsteps = static_cast<std::uint64_t>(std::ceil(travel / (v0 * dt_)));
-    set_wall_speed(travel / (double(nsteps) * dt_));  // lands exactly on the target gap
+    if (!resumed) set_wall_speed(travel / (double(nsteps) * dt_));  // lands exactly on the target gap
     const std::uint64_t chunk = std::max<std::uint64_t>(1, nsteps / 50);
-    for (std::uint64_t k = 0; k < nsteps; k += chunk) {
+    for (std::uint64_t k = k0; k < nsteps; k += chunk) {
       run_steps(*sys_, std::min(chunk, nsteps - k), "compress");
       const double d = double(std::min(k + chunk, nsteps));
       report("compress to phi " + short_number(target), d, double(nsteps) - d, true);
+      if (k + chunk < nsteps) {
+        target_progress p;
+        p.stage = "compress";
+        p.h_start = h_start;
+        p.planned = nsteps;
+        p.done = k + chunk;
+        safe_point(std::move(p), pending_measurement(target));
+      }
     }
     set_wall_speed(0);
+  }
+  // The measurement of a target before its relaxation: only the target.
+  static phi_measurement pending_measurement(double target) {
+    phi_measurement m;
+    m.phi_target = target;
+    return m;
   }
 
   // Stage 2a: the walls move freely (rigid layers of mass M = n_w m with drag M v / wall_damp) until both wall
@@ -622,6 +730,13 @@ class consolidation {
     std::uint64_t steps = 0;
     const auto window = static_cast<std::uint64_t>(sc_.equilibrium_window);
     bool ok = false, quiet = false;
+    if (resume_ && resume_->stage == "relax") {  // the walls' velocities are the exact state's
+      steps = resume_->relax_steps;
+      quiet = resume_->quiet;
+      vt = sys_->state().v[3 * top0_ + 2];
+      vb = sys_->state().v[3 * bot0_ + 2];
+      resume_.reset();
+    }
     while (steps < static_cast<std::uint64_t>(sc_.max_relax_steps)) {
       run_steps(*sys_, window, "relax", free_walls);
       steps += window;
@@ -637,6 +752,13 @@ class consolidation {
       // The relaxation of a tall sample runs for minutes: the progress line follows it window by window.
       report("relax at phi " + short_number(m.phi_target), double(steps),
              std::max(0.0, test_estimate() - double(steps)), false);
+      if (steps < static_cast<std::uint64_t>(sc_.max_relax_steps)) {
+        target_progress p;
+        p.stage = "relax";
+        p.relax_steps = steps;
+        p.quiet = quiet;
+        safe_point(std::move(p), m);
+      }
     }
     set_wall_speed(0);
     m.relax_steps = steps;
@@ -765,20 +887,31 @@ class consolidation {
   }
 
   // Stage 2b-c: stepwise loading with decompression probes, beyond the offset yield strain.
+  // Safe points between increments (after each increment's probe).
   void test(phi_measurement& m) {
     set_test_conditions(true);
-    const double h_ref = gap();
     const double de = sc_.strain_increment;
     const auto max_inc = static_cast<int>(std::floor(sc_.max_test_strain / de + 1e-9));
-    {
-      const stage_timer t(costs_.holds, *sys_);
-      m.loading.push_back(hold(*sys_, 0.0));
-    }
-    record_structure(m);
-    m.energies_before = analysis::contact_energies(*sys_);
-    const double base = test_steps();  // the relaxation and the hold at zero strain
+    double h_ref = 0, base = 0;
     double modulus = 0;  // running estimate from the first increments, for the offset criterion
-    for (int k = 1; k <= max_inc; ++k) {
+    int k0 = 1;
+    if (resume_ && resume_->stage == "test") {
+      h_ref = resume_->h_ref;
+      base = resume_->base;
+      modulus = resume_->modulus;
+      k0 = resume_->increment + 1;
+      resume_.reset();
+    } else {
+      h_ref = gap();
+      {
+        const stage_timer t(costs_.holds, *sys_);
+        m.loading.push_back(hold(*sys_, 0.0));
+      }
+      record_structure(m);
+      m.energies_before = analysis::contact_energies(*sys_);
+      base = test_steps();  // the relaxation and the hold at zero strain
+    }
+    for (int k = k0; k <= max_inc; ++k) {
       const double strain = k * de;
       {
         const stage_timer t(costs_.moves, *sys_);
@@ -815,6 +948,15 @@ class consolidation {
       report("test at phi " + short_number(m.phi_target) + ", strain " + short_number(strain), 0.0,
              test_left(tested, tested - base, k, ey), false);
       if (ey > 0 && strain >= sc_.beyond_yield * ey) break;
+      if (k < max_inc) {
+        target_progress p;
+        p.stage = "test";
+        p.h_ref = h_ref;
+        p.increment = k;
+        p.modulus = modulus;
+        p.base = base;
+        safe_point(std::move(p), m);
+      }
     }
   }
 

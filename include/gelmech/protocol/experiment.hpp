@@ -2,8 +2,11 @@
 // are chosen at compile time per instantiation (run_scene<Law, Thermostat>) or by the scene at run time (run_scene,
 // which instantiates only the combinations a scene can name). After each target phi the raw measurement
 // (phi_<k>.json), the snapshots (LAMMPS dump and VTK .vtp) and a checkpoint are written to the work directory,
-// atomically, and, if the scene asks for them, a trajectory and a time series as the run goes (trajectory.hpp); a run started with resume = true continues from the last checkpoint and gives the same results, after
-// verifying the checkpoint and every measurement file (checksums, the run's identity: checkpoint.hpp, integrity.hpp).
+// atomically, and, if the scene asks for them, a trajectory and a time series as the run goes (trajectory.hpp);
+// inside a target a checkpoint is written every checkpoint_every seconds of wall time (at the stages' safe points:
+// exact, the run is the same with or without them). A run started with resume = true continues from the last
+// checkpoint and gives the same results, after verifying the checkpoint and every measurement file (checksums, the
+// run's identity: checkpoint.hpp, integrity.hpp).
 #pragma once
 
 #include <chrono>
@@ -84,6 +87,16 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
   out.dt_critical = lim.dt_critical;
   out.critical_mode = lim.mode;
   out.particles = c->system().state().size();
+  // Inside a target, a checkpoint at the first safe point checkpoint_every seconds after the last one: exact (it
+  // does not change the run), so a long target interrupted loses at most that much work.
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  if (sc.checkpoint_every > 0)
+    c->on_safe_point([&](const C& run) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_checkpoint).count() < sc.checkpoint_every) return;
+      write_checkpoint<C>(ck.string(), sc, run.save(), checksums);
+      last_checkpoint = std::chrono::steady_clock::now();
+    });
   const std::uint64_t step_start = c->system().step_count();
   std::size_t computed = 0;
   while (!c->finished() && computed++ < max_targets) {
@@ -98,6 +111,7 @@ run_output run_scene(const scene& sc, const std::filesystem::path& work, bool re
     checksums.push_back(write_measurement_file(work / detail::phi_file(k), m, k, id));
     const auto st = c->checkpoint();
     write_checkpoint<C>(ck.string(), sc, st, checksums);
+    last_checkpoint = std::chrono::steady_clock::now();
     m.snapshot = {};  // the files hold it
     out.measurements.push_back(std::move(m));
   }

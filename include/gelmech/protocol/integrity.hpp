@@ -106,7 +106,7 @@ struct run_identity {
 /// counts: the results list a snapshot of every target.
 inline nlohmann::json identity_scene_json(const scene& sc) {
   auto j = to_json(sc);
-  for (const char* k : {"threads", "snapshot_every", "snapshot_formats", "log_every"}) j.erase(k);
+  for (const char* k : {"threads", "snapshot_every", "snapshot_formats", "log_every", "checkpoint_every"}) j.erase(k);
   return j;
 }
 

@@ -91,6 +91,9 @@ struct scene {
   std::uint64_t snapshot_every = 0;  ///< a trajectory frame every this many steps of the run (0: none; trajectory.hpp)
   std::string snapshot_formats = "gsd,vtk,contacts";  ///< the frames' files: any of gsd, vtk, contacts, comma-separated
   std::uint64_t log_every = 0;   ///< a time-series row (wall stresses, phi, energies) every this many steps (0: none)
+  double checkpoint_every = 600;  ///< also checkpoint inside a target, at its first safe point this many seconds of
+                                  ///< wall time after the last checkpoint (0: only between targets); exact, so the
+                                  ///< results do not depend on it
   std::string name = "default";  ///< label of the run
 
   // ---- derived quantities ----
@@ -197,6 +200,7 @@ struct scene {
     require_positive(where, "wall_damp", wall_damp);
     require_nonnegative(where, "gel_stress", gel_stress);
     if (threads < 0 || threads > 1024) throw_invalid_argument(where, "threads", threads, "must lie in [0, 1024]");
+    require_nonnegative(where, "checkpoint_every", checkpoint_every);
     (void)snapshot_format_list();  // validates snapshot_formats
     const double L = box_side();
     if (L < 3) throw_invalid_argument(where, "box side L", L, "must be >= 3 D (raise n or lower aspect)");
@@ -242,7 +246,7 @@ inline rolling_model rolling_model_from(const std::string& s) {
   X(strain_increment) X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment)         \
   X(recovery_tolerance) X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
   X(equilibrium_window) X(max_hold_steps) X(hold_method) X(relax_stress) X(max_relax_steps) X(max_run_steps) X(gel_stress) X(wall_damp) X(seed)    \
-  X(threads) X(snapshot) X(snapshot_every) X(snapshot_formats) X(log_every) X(name)
+  X(threads) X(snapshot) X(snapshot_every) X(snapshot_formats) X(log_every) X(checkpoint_every) X(name)
 
 inline nlohmann::json to_json(const scene& s) {
   nlohmann::json j;
