@@ -445,8 +445,8 @@ TEST_CASE("dem::system: a Hertz collision has the analytic maximum overlap and d
   dem::settings<double> st = gelmech_test::run_settings(dt, 0.1, {0, 0, 0});
   // the guard linearises Hertz at an overlap: 0 (zero stiffness) is refused, naming the settings key
   CHECK_THROWS_WITH_AS(dem::system<hertz_l>(ps, gelmech_test::open_box(20.0), {{k}}, st),
-                       doctest::Contains("gelmech::dem::system: time_step_overlap = 0 gives a normal stiffness that is "
-                                         "not > 0"),
+                       "gelmech::dem::system: time_step_overlap = 0 gives the normal stiffness 0.000000, which must be "
+                       "> 0: set it to the largest overlap the scene reaches",
                        gelmech::invalid_argument);
   st.time_step_overlap = -0.01;
   CHECK_THROWS_WITH_AS(dem::system<hertz_l>(ps, gelmech_test::open_box(20.0), {{k}}, st),

@@ -106,6 +106,23 @@ pair_matrices<typename Law::real> linearised_pair(const typename Law::coeffs& c,
 
 namespace detail {
 
+/// Refuses, as `name` = overlap of `where`, an overlap at which some species' contact with its own kind has a
+/// normal stiffness that is not > 0 (the time step analysis linearises the law there). The callers name their own
+/// parameter: critical_time_step's `overlap`, dem::system's settings key `time_step_overlap`.
+template <class Law, class CoeffsOf>
+void require_stiff_at(const CoeffsOf& coeffs_of, const std::vector<sphere_species<typename Law::real>>& species,
+                      typename Law::real overlap, const char* where, const char* name, const char* advice) {
+  using Real = typename Law::real;
+  for (const auto& sp : species) {
+    const Real k_n = Law::normal_stiffness(coeffs_of(sp, sp), overlap, sp.radius / 2);  // R_eff of two such spheres
+    if (!(k_n > Real(0)))
+      throw_invalid_argument(where, name, overlap,
+                             ("gives the normal stiffness " + std::to_string(double(k_n)) + ", which must be > 0: " +
+                              advice)
+                                 .c_str());
+  }
+}
+
 /// critical_time_step over every pair of species, the coefficients of species a and b from coeffs_of(a, b).
 template <class Law, class CoeffsOf>
 time_step_limit<typename Law::real> critical_time_step(const CoeffsOf& coeffs_of,
@@ -120,14 +137,7 @@ time_step_limit<typename Law::real> critical_time_step(const CoeffsOf& coeffs_of
     require_positive(where, "radius", sp.radius);
     require_positive(where, "mass", sp.mass);
   }
-  for (const auto& sp : species) {
-    const Real k_n = Law::normal_stiffness(coeffs_of(sp, sp), overlap, sp.radius / 2);  // R_eff of two such spheres
-    if (!(k_n > Real(0)))
-      throw_invalid_argument(where, "overlap", overlap,
-                             ("gives the normal stiffness " + std::to_string(double(k_n)) +
-                              ", which must be > 0: give the largest overlap the scene reaches")
-                                 .c_str());
-  }
+  require_stiff_at<Law>(coeffs_of, species, overlap, where, "overlap", "give the largest overlap the scene reaches");
   // Eigen's generalized solver works in double or long double; float pairs are analysed in double.
   using Work = std::conditional_t<std::is_same_v<Real, float>, double, Real>;
   time_step_limit<Real> best{std::numeric_limits<Real>::infinity(), 0, 0, "none", 0};

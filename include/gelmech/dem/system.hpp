@@ -701,17 +701,18 @@ class system {
     if (p_.size() == 0) return;
     constexpr const char* where = "gelmech::dem::system";
     require_nonnegative(where, "time_step_overlap", set_.time_step_overlap);
-    contact::time_step_limit<Real> lim;
-    try {
-      lim = time_step_limit();
-    } catch (const invalid_argument& e) {
-      // the guard's overlap is the settings key time_step_overlap here (critical_time_step calls it `overlap`)
-      if (std::string(e.what()).find(": overlap = ") == std::string::npos) throw;
-      throw_invalid_argument(where, "time_step_overlap", set_.time_step_overlap,
-                             ("gives a normal stiffness that is not > 0 (" + std::string(e.what()) +
-                              "): set it to the largest overlap the scene reaches")
-                                 .c_str());
-    }
+    // the guard's overlap is the settings key time_step_overlap here (critical_time_step calls it `overlap`)
+    using S = contact::sphere_species<Real>;
+    const auto sp = species();
+    const char* advice = "set it to the largest overlap the scene reaches";
+    if (typed_)
+      contact::detail::require_stiff_at<Law>(
+          [&](const S& a, const S& b) -> const typename Law::coeffs& { return table_(a.type, b.type); }, sp,
+          set_.time_step_overlap, where, "time_step_overlap", advice);
+    else
+      contact::detail::require_stiff_at<Law>([&](const S&, const S&) -> const typename Law::coeffs& { return coeffs_; },
+                                             sp, set_.time_step_overlap, where, "time_step_overlap", advice);
+    const contact::time_step_limit<Real> lim = time_step_limit();
     const Real allowed = set_.max_dt_fraction * lim.dt_critical;
     if (set_.dt > allowed) {
       throw_invalid_argument("gelmech::dem::system", "dt", set_.dt,
