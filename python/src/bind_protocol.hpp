@@ -121,7 +121,31 @@ inline py::dict measurement_dict(const pr::phi_measurement& m) {
   costs["moves"] = stage(m.costs.moves);
   costs["holds"] = stage(m.costs.holds);
   costs["probes"] = stage(m.costs.probes);
+  costs["flocculate"] = stage(m.costs.flocculate);
   d["costs"] = costs;
+  // The flocculation stage (the first target of a scene with flocculate_time > 0; else empty arrays and "").
+  py::dict f;
+  std::vector<double> time, z, largest, extent;
+  std::vector<std::uint64_t> step, clusters;
+  std::vector<std::uint8_t> spans;
+  for (const auto& s : m.flocculation) {
+    time.push_back(s.time);
+    step.push_back(s.step);
+    z.push_back(s.z_mean);
+    largest.push_back(s.largest);
+    clusters.push_back(s.clusters);
+    spans.push_back(s.spans ? 1 : 0);
+    extent.push_back(s.extent_z);
+  }
+  f["time"] = to_array(time);
+  f["step"] = to_array(step);
+  f["z_mean"] = to_array(z);
+  f["largest"] = to_array(largest);
+  f["clusters"] = to_array(clusters);
+  f["spans"] = to_array(spans);
+  f["extent_z"] = to_array(extent);
+  f["end"] = m.flocculation_end;
+  d["flocculation"] = f;
   return d;
 }
 

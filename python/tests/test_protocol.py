@@ -113,6 +113,25 @@ def test_tiny_run_measurements(tiny):
     assert len(calls) > 2 and all(0 <= c["fraction"] <= 1 for c in calls)
 
 
+def test_flocculation_stage(tiny, tmp_path):
+    """A run with the flocculation stage: its samples in the first measurement, flocculate_every apart in steps, the
+    last at flocculate_time, the stage's steps in the costs; a run without it has none."""
+    scene, out, work, calls = tiny
+    f = out.measurements[0]["flocculation"]
+    assert f["end"] == "" and f["time"].size == 0 and out.measurements[0]["costs"]["flocculate"]["steps"] == 0
+    s = protocol.Scene(dict(TINY, phi_targets=[0.2], flocculate_time=2000, flocculate_every=500))
+    r = protocol.run(s, str(tmp_path / "floc"))
+    m = r.measurements[0]
+    f = m["flocculation"]
+    assert f["end"] == "time" and f["time"].size == 5
+    every = round(500 / r.dt)
+    assert np.array_equal(f["step"][:4], every * np.arange(4)) and f["step"][4] == round(2000 / r.dt)
+    check(np.abs(f["time"] - f["step"] * r.dt), 0.0, "time = step dt")
+    assert m["costs"]["flocculate"]["steps"] == f["step"][-1]
+    assert f["z_mean"][0] == 0 and f["clusters"][0] == s.n and f["z_mean"][-1] > 1   # isolated spheres flocculate
+    assert np.all((f["largest"] > 0) & (f["largest"] <= 1)) and f["spans"].dtype == np.uint8
+
+
 def test_resume_gives_the_uninterrupted_run(tiny, tmp_path):
     scene, full, _, _ = tiny
     work = str(tmp_path / "work")

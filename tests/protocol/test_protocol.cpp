@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -469,6 +470,252 @@ TEST_CASE("protocol::run_scene: checkpoints inside a target are exact: interrupt
   CHECK(a.state.particles.x == b.state.particles.x);
   CHECK(a.state.particles.v == b.state.particles.v);
   fs::remove_all(root);
+}
+
+namespace {
+
+// The flocculation stage's scene: the tiny scene with 4000 t at fixed walls, a sample every 500 t.
+scene flocculation_scene() {
+  scene s = tiny_scene();
+  s.flocculate_time = 4000;
+  s.flocculate_every = 500;
+  return s;
+}
+
+// Contacts between free particles found from the positions alone (minimum image in x and y, overlap > 0), and the
+// largest cluster they form, by union-find: independent of the kernel's list and of analysis::contact_clusters.
+struct network_from_positions {
+  double z_mean = 0, largest = 0;
+  std::size_t clusters = 0;
+};
+network_from_positions network_of(const dem::particles<double>& p, double L) {
+  std::vector<std::size_t> free, parent;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.group[i] == protocol::network) free.push_back(i);
+  parent.resize(free.size());
+  for (std::size_t a = 0; a < parent.size(); ++a) parent[a] = a;
+  auto find = [&](std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  std::size_t contacts = 0;
+  for (std::size_t a = 0; a < free.size(); ++a)
+    for (std::size_t b = a + 1; b < free.size(); ++b) {
+      const std::size_t i = free[a], j = free[b];
+      double r2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        double x = p.x[3 * j + d] - p.x[3 * i + d];
+        if (d < 2) x -= L * std::round(x / L);
+        r2 += x * x;
+      }
+      const double reach = p.radius[i] + p.radius[j];
+      if (r2 < reach * reach) {
+        ++contacts;
+        parent[find(a)] = find(b);
+      }
+    }
+  std::vector<std::size_t> size(free.size(), 0);
+  network_from_positions n;
+  for (std::size_t a = 0; a < free.size(); ++a) {
+    const std::size_t r = find(a);
+    n.clusters += size[r] == 0;
+    n.largest = std::max(n.largest, double(++size[r]));
+  }
+  n.largest /= double(free.size());
+  n.z_mean = 2.0 * double(contacts) / double(free.size());
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("protocol::consolidation: the flocculation stage holds the walls, samples the network, and ends in time") {
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  const scene s = flocculation_scene();
+  run_t run(s);
+  const double dt = run.dt();
+  const std::uint64_t total = run_t::flocculation_steps(s, dt);
+  CHECK(total == static_cast<std::uint64_t>(std::llround(4000 / dt)));
+  const double h0 = run.gap();
+  // The walls during the stage, and the network at its end found again from the positions.
+  double max_gap_change = 0;
+  network_from_positions at_end;
+  run.observe(1, [&](const run_t::system_type& sys, const protocol::run_sample& r) {
+    if (std::string(r.stage) != "flocculate") return;
+    max_gap_change = std::max(max_gap_change, std::abs(r.gap - h0));
+    if (r.step == total) at_end = network_of(sys.state(), run.side());
+  });
+  protocol::phi_measurement m = run.prepare();
+  run.complete(m);
+  CHECK(max_gap_change == 0.0);  // fixed walls: the gap stays H0 exactly
+  CHECK(m.flocculation_end == "time");
+  // samples at 0, 500, ..., 3500 t (every rounded to steps) and the stage's end at 4000 t
+  const auto every = static_cast<std::uint64_t>(std::llround(500 / dt));
+  REQUIRE(m.flocculation.size() == 9);
+  for (std::size_t k = 0; k + 1 < m.flocculation.size(); ++k) {
+    CHECK(m.flocculation[k].step == k * every);
+    CHECK(m.flocculation[k].time == double(k * every) * dt);
+  }
+  const auto& last = m.flocculation.back();
+  CHECK(last.step == total);
+  CHECK(m.costs.flocculate.steps == total);
+  // the last sample is the network the positions show
+  CHECK(last.z_mean == doctest::Approx(at_end.z_mean).epsilon(1e-12));
+  CHECK(last.largest == doctest::Approx(at_end.largest).epsilon(1e-12));
+  CHECK(last.clusters == at_end.clusters);
+  // Physics: 200 isolated spheres (no contact at phi0) flocculate: contacts and clusters grow, and the largest
+  // cluster does not fill the box yet (measured: z 1.81, 32 clusters, the largest 17.5 %).
+  CHECK(m.flocculation.front().z_mean == 0.0);
+  CHECK(m.flocculation.front().clusters == 200);
+  CHECK(last.z_mean > 1.5);
+  CHECK(last.clusters < 50);
+  CHECK(last.largest < 0.5);
+  // The compression that follows starts from H0: the same steps as a run without the stage.
+  scene plain_scene = tiny_scene();
+  run_t plain(plain_scene);
+  auto pm = plain.advance();
+  CHECK(pm.flocculation.empty());
+  CHECK(pm.flocculation_end.empty());
+  CHECK(pm.costs.flocculate.steps == 0);
+  CHECK(m.costs.compress.steps == pm.costs.compress.steps);
+  CHECK(m.step == pm.step + total + (m.relax_steps - pm.relax_steps));
+  // Flocculation changes the network that is compressed (a check that the stage is not idle).
+  CHECK(m.contact_numbers != pm.contact_numbers);
+}
+
+TEST_CASE("protocol::consolidation: the flocculation stage ends when the largest cluster spans, or at a mean z") {
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  for (const std::string until : {"spanning", "coordination"}) {
+    CAPTURE(until);
+    scene s = tiny_scene();
+    s.flocculate_time = 40000;
+    s.flocculate_every = 1000;
+    s.flocculate_until = until;
+    s.flocculate_z = 2.0;
+    run_t run(s);
+    const auto m = run.prepare();
+    CHECK(m.flocculation_end == until);
+    REQUIRE(m.flocculation.size() >= 3);
+    // it ended at the first sample that meets the criterion (measured: spanning at 12000 t, z >= 2 at 7000 t)
+    auto met = [&](const protocol::flocculation_sample& f) { return until == "spanning" ? f.spans : f.z_mean >= 2.0; };
+    for (std::size_t k = 0; k + 1 < m.flocculation.size(); ++k) CHECK_FALSE(met(m.flocculation[k]));
+    CHECK(met(m.flocculation.back()));
+    CHECK(m.flocculation.back().time < 40000 / 2);
+  }
+}
+
+TEST_CASE("protocol::run_scene: a run killed in its flocculation, or in the compression after it, resumes exactly") {
+  namespace fs = std::filesystem;
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using run_t = protocol::consolidation<law, dem::langevin<double>>;
+  scene s = flocculation_scene();
+  s.phi_targets = {0.2};
+  const fs::path root = fs::temp_directory_path() / "gelmech_test_flocculation";
+  fs::remove_all(root);
+  auto without_seconds = [](const protocol::phi_measurement& m) {
+    auto j = protocol::to_json(m);
+    for (auto& [stage, c] : j["costs"].items()) c[1] = 0;
+    return j;
+  };
+  s.checkpoint_every = 0;
+  const auto plain = protocol::run_scene<law, dem::langevin<double>>(s, root / "plain", false);
+  REQUIRE(plain.measurements.size() == 1);
+  REQUIRE(plain.measurements[0].flocculation.size() == 9);
+  CHECK(protocol::to_json(plain.measurements[0]).contains("flocculation"));
+  // the measurement file reads back with the stage's record
+  CHECK(protocol::to_json(protocol::phi_measurement_from(protocol::to_json(plain.measurements[0]))) ==
+        protocol::to_json(plain.measurements[0]));
+  s.checkpoint_every = 1e-9;
+  struct killed {};
+  const fs::path work = root / "killed";
+  const std::vector<std::tuple<std::string, int, std::string>> kills = {
+      {"flocculate", 5, "flocculate"}, {"compress to phi 0.2", 10, "compress"}};
+  bool resume = false;
+  for (const auto& [phase, at, stage] : kills) {
+    int seen = 0;
+    protocol::progress_callback die = [&, &phase = phase, at = at](const protocol::progress_info& p) {
+      if (p.phase.rfind(phase, 0) == 0 && ++seen == at) throw killed{};
+    };
+    auto run = [&] { protocol::run_scene<law, dem::langevin<double>>(s, work, resume, die); };
+    CHECK_THROWS_AS(run(), killed);
+    resume = true;
+    const auto saved = protocol::read_checkpoint<run_t>((work / "checkpoint.bin").string(), s);
+    REQUIRE(saved.state.inside.has_value());
+    CHECK(saved.state.inside->stage == stage);
+    CHECK(saved.state.next_target == 0);
+    // the samples so far travel with the checkpoint (4 after the 4th of 8 chunks, plus the start; all 9 later)
+    CHECK(saved.state.inside->measurement.flocculation.size() == (stage == "flocculate" ? 5u : 9u));
+    // another scene's stage is refused: without flocculation, the checkpoint is not of its run
+    scene other = s;
+    other.flocculate_time = 0;
+    CHECK_THROWS(protocol::read_checkpoint<run_t>((work / "checkpoint.bin").string(), other));
+  }
+  const auto resumed = protocol::run_scene<law, dem::langevin<double>>(s, work, true);
+  REQUIRE(resumed.measurements.size() == 1);
+  CHECK(without_seconds(resumed.measurements[0]) == without_seconds(plain.measurements[0]));
+  // The results folder: flocculation.csv holds every sample, summary.json the stage's entry.
+  const fs::path results = root / "results";
+  fs::create_directories(results);
+  protocol::write_study(results, {protocol::study_run{"floc", root / "plain", plain, protocol::evaluate_run(plain)}});
+  std::ifstream csv(results / "flocculation.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);)
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  REQUIRE(lines.size() == 10);
+  CHECK(lines[0] == "run,F0,seed,time,step,z_mean,largest_cluster,clusters,spans,extent_z");
+  const auto& last = plain.measurements[0].flocculation.back();
+  CAPTURE(lines[9]);
+  std::vector<std::string> cells;
+  std::stringstream row(lines[9]);
+  for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+  REQUIRE(cells.size() == 10);
+  CHECK(cells[0] == "floc");
+  CHECK(std::stod(cells[3]) == last.time);  // written to round-trip
+  CHECK(std::stod(cells[4]) == double(last.step));
+  CHECK(std::stod(cells[5]) == last.z_mean);
+  CHECK(std::stod(cells[7]) == double(last.clusters));
+  std::ifstream sj(results / "summary.json");
+  const auto summary = nlohmann::json::parse(sj);
+  const auto& fj = summary.at("runs").at(0).at("flocculation");
+  CHECK(fj.at("end") == "time");
+  CHECK(fj.at("steps").get<std::uint64_t>() == last.step);
+  CHECK(fj.at("z_mean").get<double>() == last.z_mean);
+  CHECK(fj.at("spanning_at").is_null() == !last.spans);
+  fs::remove_all(root);
+}
+
+TEST_CASE("protocol::scene: the flocculation keys are checked, and left out of a run's identity without the stage") {
+  scene s;
+  s.flocculate_time = -1;
+  CHECK(error_of([&] { s.validate(); }).find("flocculate_time = -1") != std::string::npos);
+  s = scene{};
+  s.flocculate_until = "spanning";
+  CHECK(error_of([&] { s.validate(); }).find("flocculate_until = spanning needs flocculate_time > 0") !=
+        std::string::npos);
+  s.flocculate_time = 100;
+  s.validate();
+  s.flocculate_until = "percolation";
+  CHECK(error_of([&] { s.validate(); }).find("flocculate_until = percolation must be time, spanning or") !=
+        std::string::npos);
+  s.flocculate_until = "coordination";
+  CHECK(error_of([&] { s.validate(); }).find("flocculate_z = 0 must be > 0 with flocculate_until = coordination") !=
+        std::string::npos);
+  s.flocculate_z = 3;
+  s.flocculate_every = 0;
+  CHECK(error_of([&] { s.validate(); }).find("flocculate_every = 0") != std::string::npos);
+  // Identity: without the stage its keys are not hashed (a run of gelmech before the stage keeps its identity);
+  // with it, each of them is.
+  using law = protocol::consolidation_law<contact::seed_convention>;
+  using th = dem::langevin<double>;
+  scene a;
+  scene b = a;
+  b.flocculate_every = 7;
+  b.flocculate_until = "time";
+  CHECK(protocol::identity_of<law, th>(a).scene_hash == protocol::identity_of<law, th>(b).scene_hash);
+  CHECK_FALSE(protocol::identity_scene_json(a).contains("flocculate_time"));
+  a.flocculate_time = b.flocculate_time = 1000;
+  CHECK(protocol::identity_of<law, th>(a).scene_hash != protocol::identity_of<law, th>(b).scene_hash);
 }
 
 TEST_CASE("protocol::consolidation: a held state's wall stress is the network's virial stress, at rest") {

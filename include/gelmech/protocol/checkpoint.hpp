@@ -322,8 +322,10 @@ checkpoint_data<Consolidation> read_checkpoint(const std::string& path, const sc
       rd.fail("has a header whose state inside a target does not read back");
     }
     const auto& stage = st.inside->stage;
-    if (stage != "compress" && stage != "relax" && stage != "test")
+    if (stage != "flocculate" && stage != "compress" && stage != "relax" && stage != "test")
       rd.fail("is inside a target at an unknown stage \"" + stage + "\"");
+    if (stage == "flocculate" && (st.next_target != 0 || !(sc.flocculate_time > 0)))
+      rd.fail("is inside a flocculation stage, which only a scene with flocculate_time > 0 runs, before target 0");
     if (st.next_target >= sc.phi_targets.size())
       rd.fail("is inside target " + std::to_string(st.next_target) + " of " + std::to_string(sc.phi_targets.size()));
     if (ncontacts != 0) rd.fail("is inside a target and also holds contact records");

@@ -1,4 +1,7 @@
 // The seed's consolidation protocol (SIMULATION PROCEDURE), step by step, on the DEM kernel:
+//   0. optionally (flocculate_time > 0), flocculation at fixed walls under Brownian motion, sampled every
+//      flocculate_every (mean z, clusters and whether the largest wraps around the box) and ended by time, by the
+//      largest cluster spanning the box or by a mean coordination;
 //   1. flocculation under Brownian motion while the walls close at constant speed V0 (both walls, eps_dot = 2V0/H);
 //   2. at each target phi: the walls stop and move freely (rigid layers with drag) until the wall stress is
 //      negligible; then the gap is compressed in increments (O(1e-3)) and held, each to static equilibrium (top and
@@ -25,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "gelmech/analysis/clusters.hpp"
 #include "gelmech/analysis/contact_energies.hpp"
 #include "gelmech/contact.hpp"
 #include "gelmech/core/error.hpp"
@@ -111,16 +115,28 @@ struct stage_cost {
   double seconds = 0;  ///< wall time (machine-dependent; everything else of a measurement is deterministic)
 };
 
-/// Where one target phi's work went: the compression to it, the free-wall relaxation, the loading increments
-/// (wall moves), the holds at each loading point, and the decompression probes (moves and holds of the copies).
+/// Where one target phi's work went: the flocculation before it (the first target only), the compression to it, the
+/// free-wall relaxation, the loading increments (wall moves), the holds at each loading point, and the
+/// decompression probes (moves and holds of the copies).
 struct target_costs {
-  stage_cost compress, relax, moves, holds, probes;
-  std::uint64_t steps() const noexcept { return compress.steps + test_steps(); }
+  stage_cost flocculate, compress, relax, moves, holds, probes;
+  std::uint64_t steps() const noexcept { return flocculate.steps + compress.steps + test_steps(); }
   /// The test's steps: everything after the compression (relaxation, moves, holds, probes).
   std::uint64_t test_steps() const noexcept { return relax.steps + moves.steps + holds.steps + probes.steps; }
   double seconds() const noexcept {
-    return compress.seconds + relax.seconds + moves.seconds + holds.seconds + probes.seconds;
+    return flocculate.seconds + compress.seconds + relax.seconds + moves.seconds + holds.seconds + probes.seconds;
   }
+};
+
+/// One sample of the flocculation stage: the free particles' network at a moment.
+struct flocculation_sample {
+  double time = 0;            ///< since the stage began [t]
+  std::uint64_t step = 0;     ///< the system's step count
+  double z_mean = 0;          ///< mean contacts of a free particle with free particles
+  double largest = 0;         ///< the largest cluster of free particles over all free particles
+  std::uint64_t clusters = 0; ///< clusters of free particles (a particle without contacts is one)
+  bool spans = false;         ///< the largest cluster wraps around x and y (analysis::contact_clusters)
+  double extent_z = 0;        ///< the largest cluster's extent along z over the wall gap
 };
 
 /// Everything measured at one target phi.
@@ -141,6 +157,10 @@ struct phi_measurement {
   dem::particles<double> snapshot;      ///< all particles at the relaxed state
   std::vector<int> snapshot_coordination;
   target_costs costs;                   ///< what reaching and testing this target cost
+  /// The first target only, with a flocculation stage: its samples (the first at its start) and what ended it,
+  /// "time", "spanning" or "coordination" (empty: no stage).
+  std::vector<flocculation_sample> flocculation;
+  std::string flocculation_end;
 };
 
 /// A progress report of a run. Work is counted in steps (a probe's copy counts its own): steps_done so far (the
@@ -167,7 +187,7 @@ struct run_sample {
   std::uint64_t step = 0;
   double time = 0;           ///< step x dt [t]
   std::size_t target = 0;    ///< index of the target phi being reached or tested
-  const char* stage = "";    ///< "start", "compress", "relax", "move" (a loading increment) or "hold"
+  const char* stage = "";    ///< "start", "flocculate", "compress", "relax", "move" (a loading increment) or "hold"
   double gap = 0, phi = 0;   ///< wall gap H [D] and volume fraction
   double sigma_top = 0, sigma_bottom = 0;  ///< wall compression stresses [k_n / D] of the last step
 };
@@ -197,8 +217,8 @@ inline bool shows_modulus(double sigma_0, double sigma_2, double gel_stress) noe
 /// on, the measurement so far and the target's costs so far. With the system's exact state it continues the run
 /// bit for bit (docs/protocol.md, Checkpoints).
 struct target_progress {
-  std::string stage;  ///< "compress", "relax" or "test"
-  // compress: the gap it started from, its planned steps and the steps done
+  std::string stage;  ///< "flocculate", "compress", "relax" or "test"
+  // flocculate and compress: (compress: the gap it started from,) the planned steps and the steps done
   double h_start = 0;
   std::uint64_t planned = 0, done = 0;
   // relax: its steps so far and whether the last check found both stresses negligible
@@ -282,12 +302,18 @@ class consolidation {
     return estimated_steps(sc, time_step(sc));
   }
   static double estimated_steps(const scene& sc, double dt) {
-    double steps = 0, gap = sc.initial_gap();
+    double steps = double(flocculation_steps(sc, dt)), gap = sc.initial_gap();
     for (double phi : sc.phi_targets) {
       steps += compression_steps(sc, dt, gap, phi) + prior_test_steps(sc, dt);
       gap = sc.gap_at(phi);
     }
     return steps;
+  }
+  /// The flocculation stage's longest run in steps, flocculate_time rounded to steps (at least one; 0 without the
+  /// stage); its samples are flocculate_every apart, rounded to steps in the same way.
+  static std::uint64_t flocculation_steps(const scene& sc, double dt) {
+    if (!(sc.flocculate_time > 0)) return 0;
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(sc.flocculate_time / dt)));
   }
   double dt() const noexcept { return dt_; }
   double side() const noexcept { return side_; }
@@ -334,14 +360,16 @@ class consolidation {
     return st;
   }
 
-  /// Runs stages 1-3 for the next target phi and returns its measurements.
+  /// Runs stages 0-3 for the next target phi (0, the flocculation, before the first only) and returns its
+  /// measurements.
   phi_measurement advance() {
     phi_measurement m = prepare();
     complete(m);
     return m;
   }
 
-  /// The first half of advance(): the compression to the next target phi and the free-wall relaxation there. The
+  /// The first half of advance(): the flocculation (before the first target, if the scene has the stage), the
+  /// compression to the next target phi and the free-wall relaxation there. The
   /// returned measurement holds the target and the relaxation; complete() tests the state and finishes it. Between
   /// the two, save() is the relaxed, untested state (a study of the test's own settings starts each variant's
   /// test from it: gelmech-test-knobs).
@@ -352,16 +380,21 @@ class consolidation {
     phi_measurement m;
     m.phi_target = target;
     costs_ = target_costs{};
-    const std::string from = resume_ ? resume_->stage : "compress";
+    const bool flocculates = next_ == 0 && sc_.flocculate_time > 0;
+    const std::string from = resume_ ? resume_->stage : flocculates ? "flocculate" : "compress";
     if (resume_) {  // inside this target: its measurement and costs so far
       m = std::move(resume_->measurement);
       costs_ = resume_->costs;
     }
-    if (from == "compress") {
-      stage_timer t(costs_.compress, *sys_, &active_timer_);
-      compress_to(target);
+    if (from == "flocculate") {
+      stage_timer t(costs_.flocculate, *sys_, &active_timer_);
+      flocculate(m);
     }
-    if (from == "compress" || from == "relax") {
+    if (from == "flocculate" || from == "compress") {
+      stage_timer t(costs_.compress, *sys_, &active_timer_);
+      compress_to(target, m);
+    }
+    if (from == "flocculate" || from == "compress" || from == "relax") {
       stage_timer t(costs_.relax, *sys_, &active_timer_);
       relax_walls(m);
     }
@@ -516,7 +549,9 @@ class consolidation {
         (sc.increment_speed > 0 ? ", increment_speed = " + format_value(sc.increment_speed) : std::string()) +
         ") and the time step dt = " + format_value(dt) + " t (dt_fraction = " + format_value(sc.dt_fraction) +
         " x the law's critical step " + format_value(crit) + " t, which kt = " + format_value(sc.kt) +
-        " and restitution = " + format_value(sc.restitution) + " set)";
+        " and restitution = " + format_value(sc.restitution) + " set" +
+        (sc.flocculate_time > 0 ? "; the flocculation stage adds flocculate_time = " +
+                                      format_value(sc.flocculate_time) + " t" : std::string()) + ")";
     throw_invalid_argument("gelmech::protocol::consolidation", "the run's estimated step count", steps, why.c_str());
   }
 
@@ -675,8 +710,72 @@ class consolidation {
     }
   }
 
-  // Stage 1 / 3: both walls close at V0 until the gap of the target phi. Safe points between its 50 chunks.
-  void compress_to(double target) {
+  // Stage 0: the walls stay where they are while the free particles flocculate under the compression's Brownian
+  // motion and drag; a sample every flocculate_every (rounded to steps), each followed by the end check and, if the
+  // stage goes on, a safe point.
+  void flocculate(phi_measurement& m) {
+    set_test_conditions(false);
+    const std::uint64_t total = flocculation_steps(sc_, dt_);
+    const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(sc_.flocculate_every / dt_)));
+    std::uint64_t k = 0;
+    if (resume_ && resume_->stage == "flocculate") {
+      k = resume_->done;
+      resume_.reset();
+    } else {
+      m.flocculation.push_back(flocculation_now(0));
+    }
+    std::string end = flocculation_ended(m.flocculation.back());
+    while (end.empty() && k < total) {
+      run_steps(*sys_, std::min(every, total - k), "flocculate");
+      k += std::min(every, total - k);
+      m.flocculation.push_back(flocculation_now(k));
+      end = flocculation_ended(m.flocculation.back());
+      report("flocculate, t = " + short_number(double(k) * dt_), double(k),
+             double(total - k) + compression_steps(gap(), sc_.phi_targets[next_]), true);
+      if (end.empty() && k < total) {
+        target_progress p;
+        p.stage = "flocculate";
+        p.planned = total;
+        p.done = k;
+        safe_point(std::move(p), m);
+      }
+    }
+    m.flocculation_end = end.empty() ? "time" : end;
+  }
+  // The free particles' network now, k steps into the stage.
+  flocculation_sample flocculation_now(std::uint64_t k) const {
+    const auto& p = sys_->state();
+    std::vector<std::pair<std::size_t, std::size_t>> bonds;
+    sys_->for_each_contact([&](std::size_t i, std::size_t j, const auto&, const auto&, const double*) {
+      if (p.group[i] == network && p.group[j] == network) bonds.emplace_back(i, j);
+    });
+    std::vector<bool> member(p.size());
+    std::size_t n_free = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      member[i] = p.group[i] == network;
+      if (member[i]) ++n_free;
+    }
+    const auto c = analysis::contact_clusters(p.x, bonds, box_, member);
+    flocculation_sample f;
+    f.time = double(k) * dt_;
+    f.step = sys_->step_count();
+    f.z_mean = 2.0 * double(bonds.size()) / double(n_free);
+    f.largest = c.largest_fraction();
+    f.clusters = c.clusters();
+    f.spans = c.spans(0, box_);
+    f.extent_z = c.extent[0][2] / gap();
+    return f;
+  }
+  // What ends the stage at this sample ("" if nothing).
+  std::string flocculation_ended(const flocculation_sample& f) const {
+    if (sc_.flocculate_until == "spanning" && f.spans) return "spanning";
+    if (sc_.flocculate_until == "coordination" && f.z_mean >= sc_.flocculate_z) return "coordination";
+    return "";
+  }
+
+  // Stage 1 / 3: both walls close at V0 until the gap of the target phi. Safe points between its 50 chunks (m: the
+  // target's measurement so far, which holds the flocculation of the first).
+  void compress_to(double target, const phi_measurement& m) {
     set_test_conditions(false);
     const double v0 = sc_.wall_speed();
     const double h_target = sc_.gap_at(target);
@@ -699,16 +798,10 @@ class consolidation {
         p.h_start = h_start;
         p.planned = nsteps;
         p.done = k + chunk;
-        safe_point(std::move(p), pending_measurement(target));
+        safe_point(std::move(p), m);
       }
     }
     set_wall_speed(0);
-  }
-  // The measurement of a target before its relaxation: only the target.
-  static phi_measurement pending_measurement(double target) {
-    phi_measurement m;
-    m.phi_target = target;
-    return m;
   }
 
   // Stage 2a: the walls move freely (rigid layers of mass M = n_w m with drag M v / wall_damp) until both wall

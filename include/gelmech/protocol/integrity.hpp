@@ -103,10 +103,13 @@ struct run_identity {
 /// The scene as its identity hashes it: every key but those that change how a run is computed or recorded, not
 /// what it computes (threads: bitwise the same at any count; the trajectory keys: files only), so a run may be
 /// resumed with more threads or with a trajectory switched on (it then starts at the checkpoint). `snapshot`
-/// counts: the results list a snapshot of every target.
+/// counts: the results list a snapshot of every target. Without a flocculation stage (flocculate_time = 0) its keys
+/// compute nothing and are left out too, so the runs of gelmech before the stage keep their identity.
 inline nlohmann::json identity_scene_json(const scene& sc) {
   auto j = to_json(sc);
   for (const char* k : {"threads", "snapshot_every", "snapshot_formats", "log_every", "checkpoint_every"}) j.erase(k);
+  if (sc.flocculate_time == 0)
+    for (const char* k : {"flocculate_time", "flocculate_until", "flocculate_z", "flocculate_every"}) j.erase(k);
   return j;
 }
 

@@ -69,6 +69,15 @@ inline nlohmann::json to_json(const phi_measurement& m) {
   const auto& c = m.costs;
   j["costs"] = {{"compress", stage(c.compress)}, {"relax", stage(c.relax)}, {"moves", stage(c.moves)},
                 {"holds", stage(c.holds)},       {"probes", stage(c.probes)}};
+  // The flocculation stage's record and cost, only where it ran (the files of runs without it are unchanged).
+  if (!m.flocculation.empty() || !m.flocculation_end.empty()) {
+    auto f = nlohmann::json::array();
+    for (const auto& s : m.flocculation)
+      f.push_back({s.time, s.step, s.z_mean, s.largest, s.clusters, s.spans, s.extent_z});
+    j["flocculation"] = f;
+    j["flocculation_end"] = m.flocculation_end;
+    j["costs"]["flocculate"] = stage(c.flocculate);
+  }
   return j;
 }
 
@@ -119,6 +128,21 @@ inline phi_measurement phi_measurement_from(const nlohmann::json& j) {
   stage("moves", m.costs.moves);
   stage("holds", m.costs.holds);
   stage("probes", m.costs.probes);
+  if (j.contains("flocculation")) {
+    for (const auto& e : j.at("flocculation")) {
+      flocculation_sample f;
+      f.time = e.at(0).get<double>();
+      f.step = e.at(1).get<std::uint64_t>();
+      f.z_mean = e.at(2).get<double>();
+      f.largest = e.at(3).get<double>();
+      f.clusters = e.at(4).get<std::uint64_t>();
+      f.spans = e.at(5).get<bool>();
+      f.extent_z = e.at(6).get<double>();
+      m.flocculation.push_back(f);
+    }
+    m.flocculation_end = j.at("flocculation_end").get<std::string>();
+    stage("flocculate", m.costs.flocculate);
+  }
   return m;
 }
 

@@ -103,7 +103,7 @@ inline const std::vector<std::string>& results_folder_entries() {
   static const std::vector<std::string> names{
       "properties.csv", "stress_strain.csv", "contact_numbers.csv", "fits.csv",     "theory_curve.csv",
       "aggregate.csv",  "costs.csv",         "summary.json",        "snapshots",    "figures",
-      "trajectories",   io::owner_marker};
+      "trajectories",   "flocculation.csv",  io::owner_marker};
   return names;
 }
 
@@ -165,6 +165,9 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   csv_table costs("costs", {"run", "F0", "seed", "phi_target", "particles", "compress_steps", "relax_steps",
                             "move_steps", "hold_steps", "probe_steps", "compress_s", "relax_s", "move_s", "hold_s",
                             "probe_s", "total_steps", "total_s"});
+  // The flocculation stage's samples, per run that had one (the table is written only if a run did).
+  csv_table floc("flocculation", {"run", "F0", "seed", "time", "step", "z_mean", "largest_cluster", "clusters",
+                                  "spans", "extent_z"});
   nlohmann::json summary;
   summary["gelmech_version"] = std::to_string(GELMECH_VERSION_MAJOR) + "." + std::to_string(GELMECH_VERSION_MINOR) +
                                "." + std::to_string(GELMECH_VERSION_PATCH);
@@ -213,6 +216,20 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
       phis.push_back(pj);
     }
     js["phis"] = phis;
+    if (!o.measurements.empty() && !o.measurements.front().flocculation_end.empty()) {
+      const auto& m0 = o.measurements.front();
+      nlohmann::json spanning_at = nullptr;  // the first sample at which the largest cluster spans the box
+      for (const auto& f : m0.flocculation) {
+        floc.add_row({r.label, F0, seed, f.time, double(f.step), f.z_mean, f.largest, double(f.clusters),
+                      double(f.spans), f.extent_z});
+        if (f.spans && spanning_at.is_null()) spanning_at = f.time;
+      }
+      const auto& last = m0.flocculation.back();
+      js["flocculation"] = {{"end", m0.flocculation_end}, {"time", last.time},
+                            {"steps", m0.costs.flocculate.steps}, {"seconds", m0.costs.flocculate.seconds},
+                            {"z_mean", last.z_mean}, {"largest_cluster", last.largest},
+                            {"spanning_at", spanning_at}};
+    }
     const auto& rp = r.properties;
     js["phi_gel"] = {{"found", rp.phi_gel_found}, {"value", detail::num(rp.phi_gel)},
                      {"bracket", {detail::num(rp.phi_gel_lo), detail::num(rp.phi_gel_hi)}}};
@@ -304,7 +321,7 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   }
   if (!runs.empty()) summary["accuracy"] = accuracy_lines.size() == 1 ? accuracy_json(runs.front().output.parameters)
                                                                      : nlohmann::json(accuracy_lines);
-  for (csv_table* t : {&props, &ss, &zd, &fits, &curve, &agg, &costs})
+  for (csv_table* t : {&props, &ss, &zd, &fits, &curve, &agg, &costs, &floc})
     for (const auto& line : accuracy_lines) t->comment(line);
   props.save(dir / "properties.csv");
   ss.save(dir / "stress_strain.csv");
@@ -313,6 +330,7 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   curve.save(dir / "theory_curve.csv");
   agg.save(dir / "aggregate.csv");
   costs.save(dir / "costs.csv");
+  if (floc.rows() > 0) floc.save(dir / "flocculation.csv");
   io::write_file_atomically(dir / "summary.json", [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
   io::mark_owned(dir, "results");
 }

@@ -62,6 +62,14 @@ struct scene {
   /// so smaller scenes keep the trajectories of gelmech before the key). Ids, noise and physics are the same in
   /// both orders; the sums over contacts run in another order, so trajectories differ at round-off level.
   std::string spatial_order = "auto";
+  // ---- flocculation: a stage at fixed walls before the first compression (SIMULATION PROCEDURE: "Brownian motion
+  // causes the particles to flocculate"; the seed states no duration) ----
+  double flocculate_time = 0;     ///< the stage's longest duration [t]; 0 = no stage (the walls close from the start)
+  std::string flocculate_until = "time";  ///< ends it early: "time" (never), "spanning" (the largest cluster of
+                                          ///< free particles wraps around x and y), "coordination" (their mean z
+                                          ///< reaches flocculate_z)
+  double flocculate_z = 0;        ///< the mean coordination that ends it (flocculate_until = coordination)
+  double flocculate_every = 50;   ///< a sample (z, clusters), the end check and a safe point every this long [t]
   // ---- protocol (SIMULATION PROCEDURE, stepwise compression/decompression) ----
   std::vector<double> phi_targets{0.12, 0.19, 0.24, 0.29, 0.34};  ///< volume fractions at which the network is tested
   double strain_increment = 1e-3;  ///< loading increment of the wall gap (the seed: O(1e-3))
@@ -167,6 +175,17 @@ struct scene {
       if (!(p > last)) throw_invalid_argument(where, "phi_targets", p, "must increase and exceed phi0");
       last = p;
     }
+    require_nonnegative(where, "flocculate_time", flocculate_time);
+    if (flocculate_until != "time" && flocculate_until != "spanning" && flocculate_until != "coordination")
+      throw_invalid_argument(where, "flocculate_until", flocculate_until.c_str(),
+                             "must be time, spanning or coordination");
+    if (flocculate_until != "time" && flocculate_time == 0)
+      throw_invalid_argument(where, "flocculate_until", flocculate_until.c_str(),
+                             "needs flocculate_time > 0 (the stage's longest duration; 0 runs no stage)");
+    require_nonnegative(where, "flocculate_z", flocculate_z);
+    if (flocculate_until == "coordination" && !(flocculate_z > 0))
+      throw_invalid_argument(where, "flocculate_z", flocculate_z, "must be > 0 with flocculate_until = coordination");
+    require_positive(where, "flocculate_every", flocculate_every);
     require_open_interval(where, "strain_increment", strain_increment, 0.0, 0.1);
     require_open_interval(where, "max_test_strain", max_test_strain, strain_increment, 0.5);
     require_positive(where, "beyond_yield", beyond_yield);
@@ -242,7 +261,8 @@ inline rolling_model rolling_model_from(const std::string& s) {
 
 #define GELMECH_SCENE_FIELDS(X)                                                                                 \
   X(n) X(phi0) X(aspect) X(side) X(F0) X(kt) X(mu) X(mu_r) X(restitution) X(brownian) X(V_over_V0)              \
-  X(langevin_damp) X(gilabert_margin) X(V0) X(dt_fraction) X(skin) X(spatial_order) X(phi_targets)           \
+  X(langevin_damp) X(gilabert_margin) X(V0) X(dt_fraction) X(skin) X(spatial_order) X(flocculate_time)         \
+  X(flocculate_until) X(flocculate_z) X(flocculate_every) X(phi_targets)                                        \
   X(strain_increment) X(max_test_strain) X(beyond_yield) X(offset) X(probe_every) X(unload_increment)         \
   X(recovery_tolerance) X(increment_speed) X(test_damp) X(brownian_in_tests) X(equilibrium_rtol) X(equilibrium_atol)                \
   X(equilibrium_window) X(max_hold_steps) X(hold_method) X(relax_stress) X(max_relax_steps) X(max_run_steps) X(gel_stress) X(wall_damp) X(seed)    \
