@@ -91,13 +91,18 @@ TABLES = {
          "linear_points", "yield_strain_offset", "yield_stress_offset", "yield_strain_decompression",
          "decompression_yielded", "alpha_particles"),
         ("run",),
-        ("alpha_contacts", "yield_stress_decompression", "holds_unconverged", "relaxed")),
+        ("alpha_contacts", "yield_stress_decompression", "holds_unconverged", "relaxed",
+         "phi_stratification")),
     "stress_strain.csv": (("F0", "seed", "phi_target", "strain", "sigma"), ("run", "branch"), ("converged",)),
     "contact_numbers.csv": (("F0", "seed", "phi_target", "z", "fraction"), ("run",), ("phi",)),
     "fits.csv": (("F0", "seed", "ok", "exponent", "exponent_se", "prefactor", "points"), ("run", "quantity"),
                  ("prefactor_se", "r2")),
     "theory_curve.csv": (("phi", "P_Y_model", "yield_strain_model"), ("run",), ("F0", "seed")),
+    # optional tables: profiles.csv (results folders from 2026-12-25 on), flocculation.csv (a flocculation stage)
+    "profiles.csv": (("F0", "seed", "phi_target", "phi", "z_lo", "z_hi", "phi_local"), ("run",), ()),
+    "flocculation.csv": (("F0", "seed", "time", "z_mean", "largest_cluster", "spans"), ("run",), ("extent_z",)),
 }
+OPTIONAL_TABLES = ("profiles.csv", "flocculation.csv")
 TEXT_OPTIONAL = {"properties.csv": ("rolling", "q_status"), "fits.csv": ("why",)}
 
 
@@ -178,6 +183,8 @@ class Results:
         contacts = read_table(folder, "contact_numbers.csv")
         fits = read_table(folder, "fits.csv")
         theory = read_table(folder, "theory_curve.csv")
+        optional = {name: read_table(folder, name) if os.path.isfile(os.path.join(folder, name)) else None
+                    for name in OPTIONAL_TABLES}
         self.offsets = read_offsets(folder)
 
         self.run_info = {}      # run -> dict(F0, seed, rolling)
@@ -222,6 +229,27 @@ class Results:
                 self.theory.setdefault(r["run"], []).append((r["phi"], r["P_Y_model"], r["yield_strain_model"]))
         for v in self.theory.values():
             v.sort()
+
+        self.profiles = None    # (run, phi_target) -> [(z_lo, z_hi, phi_local)] sorted; None: no profiles.csv
+        if optional["profiles.csv"] is not None:
+            self.profiles = {}
+            for r in optional["profiles.csv"]:
+                if None in (r["z_lo"], r["z_hi"], r["phi_local"]) or r["run"] not in self.run_info:
+                    continue
+                self.profiles.setdefault((r["run"], pkey(r["phi_target"])), []).append(
+                    (r["z_lo"], r["z_hi"], r["phi_local"]))
+            for v in self.profiles.values():
+                v.sort()
+        self.flocculation = None  # run -> [(time, z_mean, largest_cluster, spans)]; None: no flocculation.csv
+        if optional["flocculation.csv"] is not None:
+            self.flocculation = {}
+            for r in optional["flocculation.csv"]:
+                if r["time"] is None:
+                    continue
+                self.flocculation.setdefault(r["run"], []).append(
+                    (r["time"], r["z_mean"], r["largest_cluster"], r["spans"]))
+            for v in self.flocculation.values():
+                v.sort()
 
         f0s = sorted({self.run_info[r]["F0"] for r in self.runs if self.run_info[r]["F0"] is not None})
         self.f0_index = {f: i for i, f in enumerate(f0s)}
@@ -776,6 +804,66 @@ def fig_contact_distributions(cv, res):
             "(seed Fig. 2)")
 
 
+def fig_profiles(cv, res):
+    """phi along z at every target phi, one panel per F0 (first seed), height over the sample's extent."""
+    runs = [r for r in res.first_seed_runs() if any(k[0] == r for k in res.profiles)]
+    if not runs:
+        return
+    fig, axes = cv.figure(ncols=len(runs), width=5.2)
+    cmap = cv.plt.get_cmap("viridis")
+    for ax, run in zip(axes, runs):
+        cv.style(ax, r"height $(z - z_\mathrm{lo}) / h$ over the sample", r"local volume fraction $\phi(z)$",
+                 res.label(run))
+        keys = sorted((k for k in res.profiles if k[0] == run), key=lambda k: k[1] if k[1] is not None else 0)
+        phi_of = {pkey(r["phi_target"]): r for r in res.props[run]}
+        for j, k in enumerate(keys):
+            bins = res.profiles[k]
+            lo, hi = bins[0][0], bins[-1][1]
+            xs, ys = [], []
+            for a, b, v in bins:  # a step line: each bin's value across its width
+                xs += [(a - lo) / (hi - lo), (b - lo) / (hi - lo)]
+                ys += [v, v]
+            row = phi_of.get(k[1])
+            phi = row["phi"] if row and row["phi"] is not None else k[1]
+            strat = row.get("phi_stratification") if row else None
+            label = r"$\phi$ = %s" % fmt(phi) + ("" if strat is None else ", strat. %+.2f" % strat)
+            color = cmap(j / max(1, len(keys) - 1) * 0.85)
+            ax.plot(xs, ys, color=color, lw=1.2, label=label)
+            if phi is not None:
+                ax.axhline(phi, color=color, lw=0.6, ls=":")
+        ax.set_xlim(0, 1)
+        ax.set_ylim(bottom=0)
+        cv.legend(ax, loc="best")
+    cv.save(fig, "profiles.png",
+            "volume fraction along z at each target phi (first seed of each F0; dotted: the sample's phi; "
+            "strat.: phi_stratification); a homogeneous sample is flat (issue 15; the seed's homogeneity)")
+
+
+def fig_flocculation(cv, res):
+    """The flocculation stage: mean z and the largest cluster's share over time; where it first spans."""
+    runs = [r for r in res.runs if res.flocculation.get(r)]
+    if not runs:
+        return
+    fig, axes = cv.figure(ncols=2, width=5.2)
+    cv.style(axes[0], r"time at fixed walls $t\,/\,\sqrt{mD/k_n}$", r"mean coordination $\langle z \rangle$ (free)")
+    cv.style(axes[1], r"time at fixed walls $t\,/\,\sqrt{mD/k_n}$", "largest cluster / free particles")
+    for run in runs:
+        pts = res.flocculation[run]
+        t = [p[0] for p in pts]
+        for ax, col in ((axes[0], 1), (axes[1], 2)):
+            ax.plot(t, [p[col] for p in pts], res.linestyle(run), color=res.color(run), lw=1.2, label=res.label(run))
+        first = next((p for p in pts if p[3]), None)
+        if first is not None:  # the first sample at which the largest cluster wraps around x and y
+            axes[1].plot([first[0]], [first[2]], marker="*", color=res.color(run), ms=12, ls="none",
+                         label="spans the box (%s)" % res.short(run))
+    axes[1].set_ylim(0, 1.02)
+    for ax in axes:
+        cv.legend(ax, loc="best")
+    cv.save(fig, "flocculation.png",
+            "flocculation stage at fixed walls: mean coordination of the free particles and the largest cluster's "
+            "share over time; star: the largest cluster first wraps around the periodic box")
+
+
 def build_all(folder):
     res = Results(folder)          # all reading and checking happens before anything is drawn
     plt, ticker = _load_matplotlib()
@@ -791,6 +879,10 @@ def build_all(folder):
     fig_contact_distributions(cv, res)
     fig_correlation_length(cv, res)
     fig_load_bearing(cv, res)
+    if res.profiles is not None:
+        fig_profiles(cv, res)
+    if res.flocculation is not None:
+        fig_flocculation(cv, res)
     cv.write_index()
     print("%s: wrote %s (%d figures)" % (PROG, os.path.join(outdir, "index.txt"), len(cv.written)))
 

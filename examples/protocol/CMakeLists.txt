@@ -38,6 +38,11 @@ set_tests_properties(examples/consolidate_resume PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME examples/consolidate_safety
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/safety_test.sh $<TARGET_FILE:gelmech-consolidate> ${CMAKE_CURRENT_BINARY_DIR}/safety)
 set_tests_properties(examples/consolidate_safety PROPERTIES PASS_REGULAR_EXPRESSION "all safety checks passed" TIMEOUT 600)
+add_test(NAME examples/consolidate_flocculation
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/flocculation_test.sh $<TARGET_FILE:gelmech-consolidate>
+          ${CMAKE_CURRENT_BINARY_DIR}/flocculation)
+set_tests_properties(examples/consolidate_flocculation PROPERTIES PASS_REGULAR_EXPRESSION "flocculation checks passed"
+  TIMEOUT 300)
 find_program(GELMECH_SYSTEM_PYTHON3_TRAJ NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(GELMECH_SYSTEM_PYTHON3_TRAJ)  # Debian's interpreter: python3-gsd installs there
   add_test(NAME examples/consolidate_trajectory

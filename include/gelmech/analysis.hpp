@@ -21,3 +21,4 @@
 #include "gelmech/analysis/power_laws.hpp"
 #include "gelmech/analysis/region.hpp"
 #include "gelmech/analysis/residual_strain.hpp"
+#include "gelmech/analysis/volume_profile.hpp"

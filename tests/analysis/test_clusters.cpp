@@ -98,7 +98,8 @@ TEST_CASE_TEMPLATE("analysis::contact_clusters: a ring around x wraps, the same 
   }
 }
 
-TEST_CASE_TEMPLATE("analysis::contact_clusters: crossing the boundary is not wrapping, in any image", T, float, double) {
+TEST_CASE_TEMPLATE("analysis::contact_clusters: crossing the boundary is not wrapping, in any image", T, float,
+                   double) {
   const auto b = make_box<T>(10, 10, 10);
   // 9.5 | 0.5, 1.5 across x = 10; the same nodes given in other images (-0.5, 21.5) give the same answer.
   for (const std::vector<T>& x : {std::vector<T>{T(9.5), 2, 2, T(0.5), 2, 2, T(1.5), 2, 2},

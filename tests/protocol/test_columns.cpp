@@ -39,6 +39,7 @@ TEST_CASE("protocol::phi_columns: each name reads its own field (all fields dist
   p.holds = 19;
   p.holds_unconverged = 2;
   p.max_wall_mismatch = 9.1e-5;
+  p.phi_stratification = 0.137;
   m.relax_steps = 2400;
   m.relaxed = true;
   const std::map<std::string, column_value> expected{
@@ -67,7 +68,8 @@ TEST_CASE("protocol::phi_columns: each name reads its own field (all fields dist
       {"holds_unconverged", std::uint64_t(2)},
       {"max_wall_mismatch", 9.1e-5},
       {"relax_steps", std::uint64_t(2400)},
-      {"relaxed", true}};
+      {"relaxed", true},
+      {"phi_stratification", 0.137}};
   std::set<std::string> seen;
   for (const auto& c : phi_columns()) {
     CAPTURE(c.name);

@@ -943,4 +943,11 @@ TEST_CASE("protocol::evaluate: a measurement with a known modulus, yield points 
   CHECK(p.alpha_particles == doctest::Approx(0.75).epsilon(1e-15));   // particles 1, 2, 3 of the 4 free ones
   CHECK(p.z_mean == doctest::Approx(7.0 / 4).epsilon(1e-15));
   CHECK(p.z_free_mean == doctest::Approx(6.0 / 4).epsilon(1e-15));
+  // One layer of four spheres at z = 1: the sample's extent is [0.5, 1.5], one bin (narrower than 2 D) of
+  // phi = 4 (pi/6) / (4^2 x 1); its quarters hold caps of height 1/4 (5 pi/192 each) and, in the middle, half-spheres
+  // less those caps (11 pi/192): phi_stratification = 5/11 - 1.
+  REQUIRE(p.profile_phi.size() == 1);
+  CHECK(p.profile_edges == std::vector<double>{0.5, 1.5});
+  CHECK(p.profile_phi[0] == doctest::Approx(4 * scene::pi / 6 / 16).epsilon(1e-14));
+  CHECK(p.phi_stratification == doctest::Approx(5.0 / 11 - 1).epsilon(1e-13));
 }

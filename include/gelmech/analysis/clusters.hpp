@@ -59,7 +59,8 @@ struct cluster_set {
 /// it. O(nodes + bonds). Throws gelmech::invalid_argument for a bond index out of range or a non-finite position
 /// of a member.
 template <class Real = double>
-cluster_set<Real> contact_clusters(const std::vector<Real>& x, const std::vector<std::pair<std::size_t, std::size_t>>& bonds,
+cluster_set<Real> contact_clusters(const std::vector<Real>& x,
+                                   const std::vector<std::pair<std::size_t, std::size_t>>& bonds,
                                    const dem::box<Real>& b, const std::vector<bool>& member = {}) {
   detail::check_real<Real>();
   constexpr const char* where = "gelmech::analysis::contact_clusters";

@@ -96,6 +96,9 @@ inline const std::vector<phi_column>& phi_columns() {
       {"relax_steps", "", "steps of the relaxation before the test",
        [](const P&, const M& m) -> column_value { return u64(m.relax_steps); }},
       {"relaxed", "", "the relaxation met relax_stress", [](const P&, const M& m) -> column_value { return m.relaxed; }},
+      {"phi_stratification", "-",
+       "phi of the outer quarters of the sample's height over phi of its middle half, minus 1",
+       [](const P& p, const M&) -> column_value { return p.phi_stratification; }, true},
   };
   return columns;
 }

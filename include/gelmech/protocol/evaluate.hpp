@@ -40,7 +40,19 @@ struct phi_properties {
   double alpha_contacts = nan, alpha_particles = nan;  ///< load-bearing fractions
   std::size_t holds = 0, holds_unconverged = 0;
   double max_wall_mismatch = nan;    ///< max over converged holds of |s_top - s_bottom| / |s|
+  /// The volume fraction along z (analysis::volume_fraction_profile) over the sample's extent, from the lowest free
+  /// sphere's bottom to the highest one's top, in bins of about profile_bin_width (at least one): bins + 1 edges
+  /// [D] and the bins' phi.
+  std::vector<double> profile_edges, profile_phi;
+  /// phi of the outer quarters of that extent over phi of its middle half, minus 1: > 0 when the sample is denser
+  /// at the walls (a compressed cake), < 0 when looser there, 0 for a homogeneous one.
+  double phi_stratification = nan;
 };
+
+/// The bin width of phi_properties::profile_phi [D]: two diameters, coarse enough that the layering next to a wall
+/// (one diameter) does not dominate a bin, fine enough for a sample of the default scene at phi = 0.34 (13 D tall)
+/// to show six bins.
+inline constexpr double profile_bin_width = 2.0;
 
 struct series_fit {
   std::string quantity;
@@ -124,6 +136,16 @@ inline phi_properties evaluate_phi(const phi_measurement& m, const run_output& r
   reg.lo[2] = zmin - 0.5;
   reg.hi[2] = zmax + 0.5;
   reg.periodic = {true, true, false};
+  // Homogeneity along z over the same extent: the profile and the walls' quarters against the middle half.
+  if (!m.positions.empty()) {
+    const double lo = reg.lo[2], hi = reg.hi[2], area = run.side * run.side;
+    const auto bins = static_cast<std::size_t>(std::max(1.0, std::floor((hi - lo) / profile_bin_width)));
+    const auto prof = analysis::volume_fraction_profile(m.positions, {0.5}, lo, hi, bins, area);
+    p.profile_edges = prof.edges;
+    p.profile_phi = prof.phi;
+    const auto q = analysis::volume_fraction_profile(m.positions, {0.5}, lo, hi, 4, area);
+    p.phi_stratification = (q.phi[0] + q.phi[3]) / (q.phi[1] + q.phi[2]) - 1;
+  }
   try {
     const auto c = analysis::correlation_length(m.positions, reg);
     p.q_status = c.found() ? "crossed" : (c.status == analysis::correlation_status::above_range ? "above_range"

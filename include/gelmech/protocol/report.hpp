@@ -103,7 +103,7 @@ inline const std::vector<std::string>& results_folder_entries() {
   static const std::vector<std::string> names{
       "properties.csv", "stress_strain.csv", "contact_numbers.csv", "fits.csv",     "theory_curve.csv",
       "aggregate.csv",  "costs.csv",         "summary.json",        "snapshots",    "figures",
-      "trajectories",   "flocculation.csv",  io::owner_marker};
+      "trajectories",   "flocculation.csv",  "profiles.csv",        io::owner_marker};
   return names;
 }
 
@@ -157,6 +157,7 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   csv_table ss("stress_strain", {"run", "F0", "seed", "phi_target", "phi", "branch", "strain", "sigma", "sigma_top",
                                  "sigma_bottom", "hold_steps", "converged"});
   csv_table zd("contact_numbers", {"run", "F0", "seed", "phi_target", "phi", "z", "fraction"});
+  csv_table prof("profiles", {"run", "F0", "seed", "phi_target", "phi", "z_lo", "z_hi", "phi_local"});
   csv_table fits("fits", {"run", "F0", "seed", "quantity", "ok", "exponent", "exponent_se", "prefactor",
                           "prefactor_se", "r2", "points", "why"});
   csv_table curve("theory_curve", {"run", "F0", "seed", "phi", "P_Y_model", "yield_strain_model"});
@@ -213,6 +214,9 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
                      double(c.steps()), c.seconds()});
       for (std::size_t z = 0; z < p.z_fraction.size(); ++z)
         zd.add_row({r.label, F0, seed, p.phi_target, p.phi, double(z), p.z_fraction[z]});
+      for (std::size_t b = 0; b < p.profile_phi.size(); ++b)
+        prof.add_row({r.label, F0, seed, p.phi_target, p.phi, p.profile_edges[b], p.profile_edges[b + 1],
+                      p.profile_phi[b]});
       phis.push_back(pj);
     }
     js["phis"] = phis;
@@ -321,11 +325,12 @@ inline void write_study(const std::filesystem::path& dir, const std::vector<stud
   }
   if (!runs.empty()) summary["accuracy"] = accuracy_lines.size() == 1 ? accuracy_json(runs.front().output.parameters)
                                                                      : nlohmann::json(accuracy_lines);
-  for (csv_table* t : {&props, &ss, &zd, &fits, &curve, &agg, &costs, &floc})
+  for (csv_table* t : {&props, &ss, &zd, &prof, &fits, &curve, &agg, &costs, &floc})
     for (const auto& line : accuracy_lines) t->comment(line);
   props.save(dir / "properties.csv");
   ss.save(dir / "stress_strain.csv");
   zd.save(dir / "contact_numbers.csv");
+  prof.save(dir / "profiles.csv");
   fits.save(dir / "fits.csv");
   curve.save(dir / "theory_curve.csv");
   agg.save(dir / "aggregate.csv");
