@@ -4,6 +4,7 @@
 # gelmech-consolidate run at F0 = 0.005 on the default scene. Usage:
 #   scripts/preparation_study.sh <gelmech-consolidate> <output dir> [jobs] [extra --set ...]
 # Each variant writes <output dir>/<variant>/ (results folder); scripts/preparation_table.py tabulates them.
+# VARIANTS="name1 name2" runs only the variants named.
 set -euo pipefail
 exe=$1; out=$2; jobs=${3:-1}; shift $(( $# >= 3 ? 3 : $# ))
 mkdir -p "$out"
@@ -17,7 +18,17 @@ variants=(
   "rolling_none|rolling=none"
   "compression_fast|gilabert_margin=3"
   "compression_slow|gilabert_margin=30"
+  "flocculate_2e4|flocculate_time=20000 flocculate_every=1000"
+  "flocculate_1e5|flocculate_time=100000 flocculate_every=5000"
 )
+if [ -n "${VARIANTS:-}" ]; then
+  chosen=()
+  for v in "${variants[@]}"; do
+    for w in $VARIANTS; do [ "${v%%|*}" = "$w" ] && chosen+=("$v"); done
+  done
+  [ ${#chosen[@]} -gt 0 ] || { echo "VARIANTS=$VARIANTS names no variant" >&2; exit 2; }
+  variants=("${chosen[@]}")
+fi
 run_variant() {
   local name=${1%%|*} sets=${1#*|} args=()
   for s in $sets; do args+=(--set "$s"); done
