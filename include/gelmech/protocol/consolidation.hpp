@@ -369,10 +369,10 @@ class consolidation {
   }
 
   /// The first half of advance(): the flocculation (before the first target, if the scene has the stage), the
-  /// compression to the next target phi and the free-wall relaxation there. The
-  /// returned measurement holds the target and the relaxation; complete() tests the state and finishes it. Between
-  /// the two, save() is the relaxed, untested state (a study of the test's own settings starts each variant's
-  /// test from it: gelmech-test-knobs).
+  /// compression to the next target phi and the free-wall relaxation there. The returned measurement holds the
+  /// target, the flocculation's record and the relaxation; complete() tests the state and finishes it. Between the
+  /// two, save() is the relaxed, untested state (a study of the test's own settings starts each variant's test from
+  /// it: gelmech-test-knobs).
   phi_measurement prepare() {
     if (finished()) throw_invalid_argument("gelmech::protocol::consolidation::prepare", "next target", next_,
                                            "is past the last target phi");
