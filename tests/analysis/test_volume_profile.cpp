@@ -87,13 +87,13 @@ TEST_CASE("analysis::volume_fraction_profile: a lattice of layers, one per bin")
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) x.insert(x.end(), {i + 0.5, j + 0.5, l + 0.5});
   const auto p = volume_fraction_profile(x, {0.5}, 0.0, 5.0, 5, 16.0);
-  for (double v : p.phi) CHECK(v == doctest::Approx(pi_l / 6).epsilon(1e-14));
+  for (double v : p.phi) CHECK(v == doctest::Approx(double(pi_l / 6)).epsilon(1e-14));
   const auto q = volume_fraction_profile(x, {0.5}, 0.0, 5.0, 2, 16.0);
-  for (double v : q.phi) CHECK(v == doctest::Approx(pi_l / 6).epsilon(1e-14));
+  for (double v : q.phi) CHECK(v == doctest::Approx(double(pi_l / 6)).epsilon(1e-14));
   // half of the bottom layer below the range: the first bin holds half a layer
   const auto h = volume_fraction_profile(x, {0.5}, 0.5, 5.5, 5, 16.0);
-  CHECK(h.phi[0] == doctest::Approx(pi_l / 6).epsilon(1e-14));  // upper half of layer 0 + lower half of layer 1
-  CHECK(h.phi[4] == doctest::Approx(pi_l / 12).epsilon(1e-14));  // the upper half of layer 4 only
+  CHECK(h.phi[0] == doctest::Approx(double(pi_l / 6)).epsilon(1e-14));  // upper half of layer 0 + lower half of layer 1
+  CHECK(h.phi[4] == doctest::Approx(double(pi_l / 12)).epsilon(1e-14));  // the upper half of layer 4 only
 }
 
 TEST_CASE("analysis::volume_fraction_profile: bad input is named") {
