@@ -64,6 +64,27 @@ void check_last_test(const std::vector<protocol::progress_info>& seen, std::size
   }
 }
 
+// A measurement's JSON with its costs' wall seconds zeroed (the steps stay compared).
+nlohmann::json without_seconds(const protocol::phi_measurement& m) {
+  auto j = protocol::to_json(m);
+  for (auto& [stage, c] : j["costs"].items()) c[1] = 0;  // [steps, seconds]
+  return j;
+}
+
+// Runs the scene in `work` (resumed if asked) and kills it (an exception from the progress callback) at the
+// `at`-th progress report whose phase begins with `phase`; CHECKs that it died there.
+struct killed {};
+template <class Law>
+void run_until_killed(const scene& s, const std::filesystem::path& work, bool resume, const std::string& phase,
+                      int at) {
+  int seen = 0;
+  protocol::progress_callback die = [&](const protocol::progress_info& p) {
+    if (p.phase.rfind(phase, 0) == 0 && ++seen == at) throw killed{};
+  };
+  auto run = [&] { protocol::run_scene<Law, dem::langevin<double>>(s, work, resume, die); };
+  CHECK_THROWS_AS(run(), killed);
+}
+
 }  // namespace
 
 TEST_CASE("protocol::scene: the defaults are Table I and the Gilabert bound holds by the stated margin") {
@@ -418,11 +439,6 @@ TEST_CASE("protocol::run_scene: checkpoints inside a target are exact: interrupt
   scene s = tiny_scene();
   const fs::path root = fs::temp_directory_path() / "gelmech_test_inside";
   fs::remove_all(root);
-  auto without_seconds = [](const protocol::phi_measurement& m) {
-    auto j = protocol::to_json(m);
-    for (auto& [stage, c] : j["costs"].items()) c[1] = 0;  // [steps, seconds]: the steps stay compared
-    return j;
-  };
   s.checkpoint_every = 0;
   const auto plain = protocol::run_scene<law, dem::langevin<double>>(s, root / "plain", false);
   REQUIRE(plain.complete);
@@ -432,19 +448,13 @@ TEST_CASE("protocol::run_scene: checkpoints inside a target are exact: interrupt
   REQUIRE(every.measurements.size() == 2);
   for (std::size_t k = 0; k < 2; ++k) CHECK(without_seconds(every.measurements[k]) == without_seconds(plain.measurements[k]));
 
-  struct killed {};
   const fs::path work = root / "killed";
   // (phase prefix, occurrence at which the run dies, stage of the checkpoint it must resume from)
   const std::vector<std::tuple<std::string, int, std::string>> kills = {
       {"compress to phi 0.26", 20, "compress"}, {"relax at phi 0.26", 3, "relax"}, {"test at phi 0.26, strain 0.003", 1, "test"}};
   bool resume = false;
   for (const auto& [phase, at, stage] : kills) {
-    int seen = 0;
-    protocol::progress_callback die = [&, &phase = phase, at = at](const protocol::progress_info& p) {
-      if (p.phase.rfind(phase, 0) == 0 && ++seen == at) throw killed{};
-    };
-    auto run = [&] { protocol::run_scene<law, dem::langevin<double>>(s, work, resume, die); };
-    CHECK_THROWS_AS(run(), killed);
+    run_until_killed<law>(s, work, resume, phase, at);
     resume = true;
     const auto saved = protocol::read_checkpoint<run_t>((work / "checkpoint.bin").string(), s);
     REQUIRE(saved.state.inside.has_value());
@@ -613,11 +623,6 @@ TEST_CASE("protocol::run_scene: a run killed in its flocculation, or in the comp
   s.phi_targets = {0.2};
   const fs::path root = fs::temp_directory_path() / "gelmech_test_flocculation";
   fs::remove_all(root);
-  auto without_seconds = [](const protocol::phi_measurement& m) {
-    auto j = protocol::to_json(m);
-    for (auto& [stage, c] : j["costs"].items()) c[1] = 0;
-    return j;
-  };
   s.checkpoint_every = 0;
   const auto plain = protocol::run_scene<law, dem::langevin<double>>(s, root / "plain", false);
   REQUIRE(plain.measurements.size() == 1);
@@ -627,18 +632,12 @@ TEST_CASE("protocol::run_scene: a run killed in its flocculation, or in the comp
   CHECK(protocol::to_json(protocol::phi_measurement_from(protocol::to_json(plain.measurements[0]))) ==
         protocol::to_json(plain.measurements[0]));
   s.checkpoint_every = 1e-9;
-  struct killed {};
   const fs::path work = root / "killed";
   const std::vector<std::tuple<std::string, int, std::string>> kills = {
       {"flocculate", 5, "flocculate"}, {"compress to phi 0.2", 10, "compress"}};
   bool resume = false;
   for (const auto& [phase, at, stage] : kills) {
-    int seen = 0;
-    protocol::progress_callback die = [&, &phase = phase, at = at](const protocol::progress_info& p) {
-      if (p.phase.rfind(phase, 0) == 0 && ++seen == at) throw killed{};
-    };
-    auto run = [&] { protocol::run_scene<law, dem::langevin<double>>(s, work, resume, die); };
-    CHECK_THROWS_AS(run(), killed);
+    run_until_killed<law>(s, work, resume, phase, at);
     resume = true;
     const auto saved = protocol::read_checkpoint<run_t>((work / "checkpoint.bin").string(), s);
     REQUIRE(saved.state.inside.has_value());
