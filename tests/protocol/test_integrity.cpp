@@ -280,14 +280,40 @@ TEST_CASE("protocol::checkpoint inside a target: bit flips and states no run wri
   }
   CHECK(refused == tried);
   // states no run writes, with a valid checksum
-  auto refused_state = [&](const std::function<void(run_t::state_type&)>& mutate, const char* why) {
+  auto refused_state_of = [&](const scene& sc, const std::function<void(run_t::state_type&)>& mutate,
+                              const char* why) {
     auto st = f.st;
     mutate(st);
-    protocol::write_checkpoint<run_t>(path.string(), f.sc, st, std::vector<std::string>(st.next_target, "c"));
-    const auto e = error_of([&] { protocol::read_checkpoint<run_t>(path.string(), f.sc); });
+    protocol::write_checkpoint<run_t>(path.string(), sc, st, std::vector<std::string>(st.next_target, "c"));
+    const auto e = error_of([&] { protocol::read_checkpoint<run_t>(path.string(), sc); });
     CHECK_MESSAGE(e.find(why) != std::string::npos, e);
   };
+  auto refused_state = [&](const std::function<void(run_t::state_type&)>& mutate, const char* why) {
+    refused_state_of(f.sc, mutate, why);
+  };
   refused_state([](auto& st) { st.inside->stage = "shear"; }, "at an unknown stage \"shear\"");
+  // a flocculation stage: refused at target 0 of a scene without one, and after the first target of a scene with
+  // one; the file is written for the scene it is read with, so the run identity agrees
+  CHECK(!(f.sc.flocculate_time > 0));
+  CHECK(f.st.next_target == 1);
+  refused_state(
+      [](auto& st) {
+        st.inside->stage = "flocculate";
+        st.next_target = 0;
+      },
+      "is inside a flocculation stage");
+  {
+    scene flocculating = f.sc;
+    flocculating.flocculate_time = 100;
+    refused_state_of(flocculating, [](auto& st) { st.inside->stage = "flocculate"; },
+                     "is inside a flocculation stage");
+    // the same stage at target 0 of that scene is a state a run writes: read back
+    auto st = f.st;
+    st.inside->stage = "flocculate";
+    st.next_target = 0;
+    protocol::write_checkpoint<run_t>(path.string(), flocculating, st, {});
+    CHECK(error_of([&] { protocol::read_checkpoint<run_t>(path.string(), flocculating); }).empty());
+  }
   refused_state([](auto& st) { st.next_target = 2; }, "is inside target 2 of 2");
   refused_state([](auto& st) { st.exact.active[0] = 3; }, "a contact flag 3");
   refused_state([](auto& st) { st.exact.step0[0] = st.step + 1; }, "reference step after the saved step");
