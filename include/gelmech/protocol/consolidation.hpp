@@ -1022,8 +1022,9 @@ class consolidation {
                            m.probes[m.probes.size() - 2].recovered;
       if (sc_.probe_every > 0 && k % sc_.probe_every == 0 && probing) {
         // The elastic baseline: the residual strain of the first (smallest) probe. Unloading branches of an
-        // elastic state end at a zero-stress strain slightly off the loading origin (a reversible softening near
-        // zero stress), the same for every amplitude until the network yields (docs/reproduction.md).
+        // elastic state end at a zero-stress strain slightly off the loading origin (they are softer than the
+        // loading line: frictional springs slide back), the same for every amplitude until the network yields
+        // (docs/reproduction.md, "Where unloading reaches zero stress").
         const double e0 = modulus > 0 ? -m.loading.front().sigma() / modulus : 0.0;
         const bool first = m.probes.empty() || !std::isfinite(m.probes.front().residual_strain);
         m.probes.push_back(decompress(h_ref, strain, first ? e0 : m.probes.front().residual_strain, first));
