@@ -17,14 +17,8 @@ variants=(
   "slow_hot|V0=0.0014185449994119944 V_over_V0=6"
   "flocculated_slowest_stated_kT|V0=0.000604967720337468 V_over_V0=6 flocculate_time=100000 flocculate_every=5000"
 )
-if [ -n "${VARIANTS:-}" ]; then
-  chosen=()
-  for v in "${variants[@]}"; do
-    for w in $VARIANTS; do [ "${v%%|*}" = "$w" ] && chosen+=("$v"); done
-  done
-  [ ${#chosen[@]} -gt 0 ] || { echo "VARIANTS=$VARIANTS names no variant" >&2; exit 2; }
-  variants=("${chosen[@]}")
-fi
+source "$(dirname "$0")/study_variants.sh"
+select_variants
 run_variant() {
   local name=${1%%|*} sets=${1#*|} args=()
   for s in $sets; do args+=(--set "$s"); done
@@ -33,6 +27,5 @@ run_variant() {
     --set snapshot=0 "${args[@]}" --out "$out/$name" > "$out/$name.log" 2> "$out/$name.err" \
     && echo "done: $name" || echo "FAILED: $name (see $out/$name.err)"
 }
-export -f run_variant
 export exe out
-printf '%s\n' "${variants[@]}" | xargs -P "$jobs" -I{} bash -c 'run_variant "$@"' _ {}
+run_variants "$jobs"

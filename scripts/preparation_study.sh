@@ -26,20 +26,13 @@ variants=(
   "holds_tight|equilibrium_rtol=1e-5 max_hold_steps=60000"
   "test_drag_strong|test_damp=1"
 )
-if [ -n "${VARIANTS:-}" ]; then
-  chosen=()
-  for v in "${variants[@]}"; do
-    for w in $VARIANTS; do [ "${v%%|*}" = "$w" ] && chosen+=("$v"); done
-  done
-  [ ${#chosen[@]} -gt 0 ] || { echo "VARIANTS=$VARIANTS names no variant" >&2; exit 2; }
-  variants=("${chosen[@]}")
-fi
+source "$(dirname "$0")/study_variants.sh"
+select_variants
 run_variant() {
   local name=${1%%|*} sets=${1#*|} args=()
   for s in $sets; do args+=(--set "$s"); done
   "$exe" --F0 "${F0:-0.005}" --jobs 1 --no-figures --keep-work --set "$targets" "${args[@]}" "${@:2}" --out "$out/$name" \
     > "$out/$name.log" 2> "$out/$name.err" && echo "done: $name" || echo "FAILED: $name (see $out/$name.err)"
 }
-export -f run_variant
 export exe out targets F0
-printf '%s\n' "${variants[@]}" | xargs -P "$jobs" -I{} bash -c 'run_variant "$@"' _ {} "$@"
+run_variants "$jobs" "$@"

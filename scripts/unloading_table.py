@@ -12,23 +12,16 @@ offset of the first probe over its states.
 Usage: unloading_table.py <results folder>...
 """
 import csv
-import math
 import os
 import statistics
 import sys
+
+from preparation_table import num  # this folder's: a finite float or None
 
 
 def rows(path):
     with open(path, newline="") as fh:
         return list(csv.DictReader(line for line in fh if not line.startswith("#")))
-
-
-def num(s):
-    try:
-        v = float(s)
-        return v if math.isfinite(v) else None
-    except (TypeError, ValueError):
-        return None
 
 
 def zero_crossing(branch):
