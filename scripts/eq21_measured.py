@@ -74,12 +74,11 @@ def main():
                       f"{p['alpha_particles']:.3f} | {p['yield_stress_offset']:.3g} | "
                       f"{p['yield_stress_offset'] / math.exp(l):.3g} | {math.exp(l):.3g} | "
                       f"{p['yield_strain_offset']:.4f} | {ey:.4f} |")
-            n = len(lr)
+            n = len(lr)  # >= 2
             mean = sum(lr) / n
-            sd = math.sqrt(sum((l - mean) ** 2 for l in lr) / (n - 1)) if n > 1 else float("nan")
-            x = [math.log(p["phi"]) for p in pts]
-            xm = sum(x) / n
-            slope = sum((a - xm) * (b - mean) for a, b in zip(x, lr)) / sum((a - xm) ** 2 for a in x)
+            sd = math.sqrt(sum((l - mean) ** 2 for l in lr) / (n - 1))
+            # the phi-dependence the theory misses: r ~ phi^slope (gelmech's OLS fit in log space)
+            slope = th.fit_power_law(np.array([p["phi"] for p in pts]), np.exp(np.array(lr)))["exponent"]
             lo, hi = miss(d_f - d_f_se), miss(d_f + d_f_se)
             f_lo, f_hi = math.exp(sum(lo) / n), math.exp(sum(hi) / n)
             a_fit = fits.get("alpha", {})

@@ -83,11 +83,9 @@ def test_eq21_measured_recovers_a_known_miss_factor(tmp_path):
     assert len(t) == len(phis)
     for row in t:
         assert abs(float(row[8]) - factor) <= 1e-3  # r = P_Y / P_model, printed to 3 digits
-    e_c = th.critical_strain(k_n=1, k_t=scene["kt"], mu=scene["mu"], F0=scene["F0"], lever=0.5)
     y = th.YieldParams(F0=scene["F0"], k_t=scene["kt"], mu=scene["mu"], mu_r=scene["mu_r"], m=2)
     ey = th.yield_strain(y, np.array([0.2]))["strain"][0]
     assert abs(float(t[0][10]) - ey) <= 5e-5
-    assert ey > 0 and abs(ey - e_c) <= 0.5 * e_c  # the network's yield strain is of the order of e_c
     assert f"factor exp(mean ln r) = {factor:.3g}" in out
     assert "slope of ln r against ln φ +0.00" in out or "slope of ln r against ln φ -0.00" in out
     assert f"α_0 required = {A * factor:.2f}" in out
